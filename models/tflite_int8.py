@@ -1,0 +1,774 @@
+#!/usr/bin/env python3
+"""TensorFlow Lite / LiteRT int8 references for the committed models (issue 5, items 5 and 6).
+
+For each model (default: the six tinylidarnet_{l,m,s}, mlp256_{l,m,s}):
+  1. rebuild the Keras model (make_models.keras_model) and load the weights from the committed
+     models/<name>.onnx (tf2onnx layout); check Keras == onnxruntime on the recorded scans (<= 1e-5);
+  2. quantize it with tf.lite.TFLiteConverter, full integer int8 (optimizations DEFAULT,
+     TFLITE_BUILTINS_INT8, int8 input and output), representative dataset = the 400 scans of
+     models/data/recorded_scans.mcap, clipped to [0, 10] m and decimated as the model's metadata says;
+     write models/quantized/<name>_int8.tflite and check that a second conversion is byte-identical;
+  3. run LiteRT (ai_edge_litert) on all scans with the default resolver (XNNPACK) and with the
+     reference kernels (BUILTIN_REF), one thread, and compare both with fp32 onnxruntime in physical
+     units (steering degrees, speed m/s, from the tinylidar.output.* metadata);
+  4. write the fixtures of item 6: <name>_int8_qdq.onnx (tf2onnx --tflite, QuantizeLinear /
+     DequantizeLinear kept), <name>_int8_litert_ref.bin (int8 input, BUILTIN_REF int8 output and the
+     int8 input of TANH for every scan; format in models/quantized/README.md) and
+     <name>_int8_params.json (every tensor's scales / zero points, the ops, the TANH lookup table);
+  5. write models/quantized/tflite_int8_report.json and print the accuracy table.
+
+Input quantization (documented, and checked against TFLite's own QUANTIZE kernel on a float-input
+conversion of the same model): q = clamp(round_half_away_from_zero(x / s) + z, -128, 127), with
+x / s computed in float32 (TFLite's AffineQuantize: TfLiteRound = std::round on float).
+
+Run (from the repository root):
+    /opt/tlvenv/bin/python models/tflite_int8.py [--models NAME ...] [--out models/quantized]
+Needs: tensorflow-cpu 2.21, tf2onnx 1.17, onnx, onnxruntime, numpy, mcap, mcap-ros2-support,
+ai-edge-litert 2.3.0 (all in /opt/tlvenv).
+"""
+import argparse
+import hashlib
+import json
+import math
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+
+# Same pinning as train.py / make_models.py: tf2onnx and the converter iterate Python sets.
+# (Only when run as a script; litert_bench.py imports this module for its --fp32 conversion.)
+if __name__ == "__main__" and os.environ.get("PYTHONHASHSEED") != "0":
+    os.environ["PYTHONHASHSEED"] = "0"
+    os.execv(sys.executable, [sys.executable] + sys.argv)
+os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "3")
+
+import numpy as np  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+SCANS_PATH = os.path.join(HERE, "data", "recorded_scans.mcap")
+SCAN_TOPIC = "/scan"
+HOKUYO_BEAMS = 1081
+EXPECTED_SCANS = 400
+RANGE_MAX_M = 10.0
+ALL_MODELS = ["tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_l", "mlp256_m", "mlp256_s"]
+# Models that get the item-6 fixtures (QDQ ONNX, LiteRT reference rows, params JSON): the three CNNs and
+# the smallest MLP (a Gemm-only chain); the larger MLPs would add ~1.6 MB for no new op.
+FIXTURE_MODELS = {"tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_s"}
+KERAS_ONNX_TOLERANCE = 1e-5
+SEED = 20261212
+
+REF_MAGIC = b"TLI8REF\0"
+REF_VERSION = 1
+
+
+class ReferenceError(Exception):
+    """A check failed or an input is malformed; the message names the culprit."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Inputs
+
+
+def load_scans(path=SCANS_PATH):
+    """All /scan ranges of `path` as float32 [n, 1081] in metres, clipped to [0, RANGE_MAX_M]."""
+    from mcap_ros2.reader import read_ros2_messages
+    if not os.path.exists(path):
+        raise ReferenceError(f"{path}: recorded scans not found")
+    rows = []
+    for i, m in enumerate(read_ros2_messages(path, topics=[SCAN_TOPIC])):
+        ranges = np.asarray(m.ros_msg.ranges, dtype=np.float32)
+        if ranges.shape != (HOKUYO_BEAMS,):
+            raise ReferenceError(f"{path}: message {i} on {SCAN_TOPIC} has {ranges.size} ranges, want {HOKUYO_BEAMS}")
+        if not np.all(np.isfinite(ranges)):
+            beam = int(np.argwhere(~np.isfinite(ranges))[0][0])
+            raise ReferenceError(f"{path}: message {i} on {SCAN_TOPIC}: beam {beam} is {ranges[beam]}, not finite")
+        rows.append(ranges)
+    if len(rows) != EXPECTED_SCANS:
+        raise ReferenceError(f"{path}: {len(rows)} messages on {SCAN_TOPIC}, want {EXPECTED_SCANS}")
+    return np.clip(np.stack(rows), 0.0, RANGE_MAX_M).astype(np.float32)
+
+
+def onnx_metadata(path):
+    import onnx
+    proto = onnx.load(path)
+    return proto, {p.key: p.value for p in proto.metadata_props}
+
+
+def meta_float(meta, key, path):
+    if key not in meta:
+        raise ReferenceError(f"{path}: metadata_props has no {key}")
+    try:
+        return float(meta[key])
+    except ValueError:
+        raise ReferenceError(f"{path}: metadata {key} = {meta[key]!r} is not a number") from None
+
+
+def model_inputs(scans, decimation, beams, path):
+    """[n, beams, 1] float32: every `decimation`-th beam, first beam kept."""
+    x = scans[:, ::decimation]
+    if x.shape[1] != beams:
+        raise ReferenceError(f"{path}: decimation {decimation} gives {x.shape[1]} beams, metadata says {beams}")
+    return np.ascontiguousarray(x[:, :, None], dtype=np.float32)
+
+
+# ---------------------------------------------------------------------------------------------
+# Keras model from the ONNX weights
+
+
+def onnx_layers(proto, path):
+    """[(op, weight, bias)] for every Conv / MatMul in graph order, bias from the Add that follows."""
+    from onnx import numpy_helper
+    inits = {i.name: numpy_helper.to_array(i) for i in proto.graph.initializer}
+    layers = []
+    for node in proto.graph.node:
+        if node.op_type in ("Conv", "MatMul"):
+            if len(node.input) != 2 or node.input[1] not in inits:
+                raise ReferenceError(f"{path}: node {node.name} ({node.op_type}) has no constant weight as its 2nd input")
+            layers.append([node.op_type, inits[node.input[1]], None, node.name])
+        elif node.op_type == "Add":
+            consts = [n for n in node.input if n in inits]
+            if len(consts) != 1 or not layers or layers[-1][2] is not None:
+                raise ReferenceError(f"{path}: node {node.name} (Add) is not a bias add after a Conv/MatMul")
+            layers[-1][2] = inits[consts[0]].reshape(-1)
+    for op, w, b, name in layers:
+        if b is None:
+            raise ReferenceError(f"{path}: node {name} ({op}) has no bias Add after it")
+    return layers
+
+
+def keras_from_onnx(kind, beams, proto, path):
+    import make_models
+    import tensorflow as tf
+    model = make_models.keras_model(kind, beams)
+    keras_layers = [l for l in model.layers if l.get_weights()]
+    layers = onnx_layers(proto, path)
+    if len(layers) != len(keras_layers):
+        raise ReferenceError(f"{path}: {len(layers)} Conv/MatMul layers, the {kind} architecture has {len(keras_layers)}")
+    for klayer, (op, w, b, name) in zip(keras_layers, layers):
+        kernel, bias = klayer.get_weights()
+        if op == "Conv":
+            if w.ndim != 4 or w.shape[2] != 1:
+                raise ReferenceError(f"{path}: node {name} (Conv) weight shape {list(w.shape)}, want [out, in, 1, k]")
+            w = np.transpose(w[:, :, 0, :], (2, 1, 0))  # [out, in, k] -> Keras Conv1D [k, in, out]
+        if w.shape != kernel.shape or b.shape != bias.shape:
+            raise ReferenceError(f"{path}: node {name} ({op}) weight {list(w.shape)} / bias {list(b.shape)} do not fit "
+                                 f"Keras layer {klayer.name} {list(kernel.shape)} / {list(bias.shape)}")
+        klayer.set_weights([w.astype(np.float32), b.astype(np.float32)])
+    # A batch-1 functional wrapper: static shapes, so the converter emits a plain RESHAPE for Flatten.
+    inp = tf.keras.Input((beams, 1), batch_size=1, name="scan")
+    return model, tf.keras.Model(inp, model(inp))
+
+
+def run_onnx(path, x):
+    import onnxruntime as ort
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = 1
+    sess = ort.InferenceSession(path, opts, providers=["CPUExecutionProvider"])
+    name = sess.get_inputs()[0].name
+    return np.concatenate([sess.run(None, {name: x[i:i + 1]})[0] for i in range(len(x))])
+
+
+# ---------------------------------------------------------------------------------------------
+# Conversion
+
+
+def convert(fixed_model, x, int8_io=True):
+    import tensorflow as tf
+
+    def representative():
+        for i in range(len(x)):
+            yield [x[i:i + 1]]
+
+    import contextlib
+    import io
+    conv = tf.lite.TFLiteConverter.from_keras_model(fixed_model)
+    conv.optimizations = [tf.lite.Optimize.DEFAULT]
+    conv.representative_dataset = representative
+    conv.target_spec.supported_ops = [tf.lite.OpsSet.TFLITE_BUILTINS_INT8]
+    if int8_io:
+        conv.inference_input_type = tf.int8
+        conv.inference_output_type = tf.int8
+    with contextlib.redirect_stdout(io.StringIO()):  # Keras prints the exported signature
+        return conv.convert()
+
+
+def sha256_bytes(data):
+    return hashlib.sha256(data).hexdigest()
+
+
+def sha256(path):
+    with open(path, "rb") as f:
+        return sha256_bytes(f.read())
+
+
+# ---------------------------------------------------------------------------------------------
+# LiteRT
+
+
+def interpreter(content, resolver, preserve=False):
+    from ai_edge_litert.interpreter import Interpreter, OpResolverType
+    kind = {"default": OpResolverType.AUTO, "ref": OpResolverType.BUILTIN_REF}[resolver]
+    it = Interpreter(model_content=content, num_threads=1, experimental_op_resolver_type=kind,
+                     experimental_preserve_all_tensors=preserve)
+    it.allocate_tensors()
+    return it
+
+
+def quantize_input(x, scale, zero_point):
+    """TFLite AffineQuantize: round half away from zero of float32 x / scale, plus z, clamped."""
+    v = np.asarray(x, dtype=np.float32) / np.float32(scale)
+    r = np.sign(v) * np.floor(np.abs(v) + np.float32(0.5))
+    return np.clip(r + zero_point, -128, 127).astype(np.int8)
+
+
+def find_op(it, name, last=True):
+    ops = [op for op in it._get_ops_details() if op["op_name"] == name]
+    if not ops:
+        return None
+    return ops[-1] if last else ops[0]
+
+
+def run_litert(content, xq, resolver, want_pretanh=False):
+    """Int8 outputs [n, 2] (and the int8 TANH input [n, 2] if asked) for int8 inputs xq [n, beams, 1]."""
+    it = interpreter(content, resolver, preserve=want_pretanh)
+    inp, out = it.get_input_details()[0], it.get_output_details()[0]
+    tanh = find_op(it, "TANH") if want_pretanh else None
+    outs, pre = [], []
+    for i in range(len(xq)):
+        it.set_tensor(inp["index"], xq[i:i + 1])
+        it.invoke()
+        outs.append(it.get_tensor(out["index"]).reshape(-1).copy())
+        if tanh is not None:
+            pre.append(it.get_tensor(int(tanh["inputs"][0])).reshape(-1).copy())
+    return np.stack(outs), (np.stack(pre) if pre else None)
+
+
+def quant(detail):
+    p = detail["quantization_parameters"]
+    return {"scales": [float(s) for s in p["scales"]], "zero_points": [int(z) for z in p["zero_points"]],
+            "quantized_dimension": int(p["quantized_dimension"])}
+
+
+def check_input_quantization(fixed_model, x, scale, zero_point, name):
+    """Converts the model again with float input and compares our quantize_input with TFLite's QUANTIZE op."""
+    content = convert(fixed_model, x, int8_io=False)
+    it = interpreter(content, "ref", preserve=True)
+    q = find_op(it, "QUANTIZE", last=False)
+    if q is None:
+        raise ReferenceError(f"{name}: the float-input conversion has no QUANTIZE op to check the input rounding against")
+    qout = it._get_tensor_details(int(q["outputs"][0]), 0)
+    got_scale, got_zp = quant(qout)["scales"][0], quant(qout)["zero_points"][0]
+    if got_scale != scale or got_zp != zero_point:
+        raise ReferenceError(f"{name}: float-input conversion quantizes the scan with scale {got_scale} / zero point "
+                             f"{got_zp}, the int8 one with {scale} / {zero_point}")
+    inp = it.get_input_details()[0]
+    mismatches = 0
+    for i in range(len(x)):
+        it.set_tensor(inp["index"], x[i:i + 1])
+        it.invoke()
+        tq = it.get_tensor(int(q["outputs"][0])).reshape(-1)
+        mismatches += int(np.count_nonzero(tq != quantize_input(x[i], scale, zero_point).reshape(-1)))
+    return mismatches
+
+
+def tanh_lut_from_litert(content, resolver):
+    """TFLite's int8 TANH on all 256 inputs, from a copy of the model cut down to its TANH op."""
+    import flatbuffers
+    from ai_edge_litert import schema_py_generated as fb
+    model = fb.ModelT.InitFromObj(fb.Model.GetRootAsModel(content, 0))
+    sg = model.subgraphs[0]
+    tanh_ops = [op for op in sg.operators if model.operatorCodes[op.opcodeIndex].builtinCode == fb.BuiltinOperator.TANH
+                or model.operatorCodes[op.opcodeIndex].deprecatedBuiltinCode == fb.BuiltinOperator.TANH]
+    if len(tanh_ops) != 1:
+        raise ReferenceError(f"model has {len(tanh_ops)} TANH ops, want 1")
+    op = tanh_ops[0]
+    sg.operators = [op]
+    sg.inputs, sg.outputs = [op.inputs[0]], [op.outputs[0]]
+    for t in (op.inputs[0], op.outputs[0]):
+        sg.tensors[t].shape = [1, 256]
+        sg.tensors[t].shapeSignature = None
+    model.signatureDefs = None
+    builder = flatbuffers.Builder(1024)
+    builder.Finish(model.Pack(builder), file_identifier=b"TFL3")
+    it = interpreter(bytes(builder.Output()), resolver)
+    it.set_tensor(it.get_input_details()[0]["index"], np.arange(-128, 128, dtype=np.int8).reshape(1, 256))
+    it.invoke()
+    return it.get_tensor(it.get_output_details()[0]["index"]).reshape(-1).astype(int)
+
+
+def tanh_lut_formula(s_in, z_in, s_out, z_out):
+    """detail::LUTPopulateInt8 (tflite/kernels/internal/common.h), float32 throughout."""
+    v = np.arange(-128, 128, dtype=np.int32)
+    deq = np.float32(s_in) * (v - z_in).astype(np.float32)
+    t = np.tanh(deq.astype(np.float32)).astype(np.float32)
+    r = t * (np.float32(1.0) / np.float32(s_out))
+    r = np.sign(r) * np.floor(np.abs(r) + np.float32(0.5))
+    return np.clip(r.astype(np.int64) + z_out, -128, 127).astype(int)
+
+
+# ---------------------------------------------------------------------------------------------
+# Requantization candidates (to say which rounding each LiteRT reference kernel uses)
+
+
+def quantize_multiplier(real):
+    """tflite QuantizeMultiplier: real = m * 2^shift, m in [0.5, 1) as Q31 int32."""
+    if real == 0.0:
+        return 0, 0
+    q, shift = math.frexp(real)
+    q_fixed = int(round_half_away(q * (1 << 31)))
+    if q_fixed == (1 << 31):
+        q_fixed //= 2
+        shift += 1
+    if shift < -31:
+        return 0, 0
+    return q_fixed, shift
+
+
+def round_half_away(v):
+    return math.floor(abs(v) + 0.5) * (1 if v >= 0 else -1)
+
+
+def srdhm(a, b):
+    """gemmlowp SaturatingRoundingDoublingHighMul on int64 numpy arrays."""
+    a = np.asarray(a, dtype=np.int64)
+    ab = a * np.int64(b)
+    nudge = np.where(ab >= 0, 1 << 30, 1 - (1 << 30))
+    x = ab + nudge
+    res = np.where(x >= 0, x >> 31, -((-x) >> 31))  # C++ integer division truncates toward zero
+    overflow = (a == -(1 << 31)) & (b == -(1 << 31))
+    return np.where(overflow, (1 << 31) - 1, res)
+
+
+def rdbpot(x, exponent):
+    """gemmlowp RoundingDivideByPOT."""
+    x = np.asarray(x, dtype=np.int64)
+    mask = (1 << exponent) - 1
+    remainder = x & mask
+    threshold = (mask >> 1) + (x < 0)
+    return (x >> exponent) + (remainder > threshold)
+
+
+def requantize_double(acc, multiplier, shift):
+    left = max(shift, 0)
+    right = max(-shift, 0)
+    return rdbpot(srdhm(acc * (1 << left), multiplier), right)
+
+
+def requantize_single(acc, multiplier, shift):
+    """TFLITE_SINGLE_ROUNDING: one rounding of (acc * m) >> (31 - shift)."""
+    total = 31 - shift
+    prod = np.asarray(acc, dtype=np.int64) * np.int64(multiplier)
+    return (prod + (np.int64(1) << (total - 1))) >> total
+
+
+def check_requantization(content, xq, conv_strides):
+    """Recomputes every CONV_2D and FULLY_CONNECTED of BUILTIN_REF from its captured int8 input, the int8
+    weights and int32 bias, once with gemmlowp double rounding and once with single rounding; returns
+    the mismatch count of each per op, plus a third candidate: round(double(acc) * s_in * s_w / s_out),
+    which LiteRT's reference per-channel FULLY_CONNECTED uses (reference_integer_ops::FullyConnectedPerChannel,
+    float-scale overload). Every layer but the last is followed by a fused ReLU (clamp at the
+    output zero point). `conv_strides` are the CONV_2D strides in graph order (make_models.CONV_LAYERS)."""
+    it = interpreter(content, "ref", preserve=True)
+    layers = [op for op in it._get_ops_details() if op["op_name"] in ("CONV_2D", "FULLY_CONNECTED")]
+    inp = it.get_input_details()[0]
+    captured = {op["index"]: ([], []) for op in layers}
+    for i in range(len(xq)):
+        it.set_tensor(inp["index"], xq[i:i + 1])
+        it.invoke()
+        for op in layers:
+            captured[op["index"]][0].append(it.get_tensor(int(op["inputs"][0])).astype(np.int64))
+            captured[op["index"]][1].append(it.get_tensor(int(op["outputs"][0])).astype(np.int64))
+    result = []
+    conv_index = 0
+    for n, op in enumerate(layers):
+        ti, tw, tb = (int(t) for t in op["inputs"])
+        di, dw, do = (it._get_tensor_details(t, 0) for t in (ti, tw, int(op["outputs"][0])))
+        s_in, z_in = quant(di)["scales"][0], quant(di)["zero_points"][0]
+        s_out, z_out = quant(do)["scales"][0], quant(do)["zero_points"][0]
+        s_w = quant(dw)["scales"]
+        w = it.get_tensor(tw).astype(np.int64)
+        b = it.get_tensor(tb).astype(np.int64) if tb >= 0 else np.zeros(w.shape[0], dtype=np.int64)
+        x = np.stack(captured[op["index"]][0]) - z_in
+        want = np.stack(captured[op["index"]][1])
+        if op["op_name"] == "FULLY_CONNECTED":
+            acc = x.reshape(len(x), -1) @ w.T + b  # w: [out, in]
+            want = want.reshape(len(want), -1)
+        else:
+            # NHWC input [1, 1, W, Cin], filter [Cout, 1, k, Cin], VALID padding
+            stride = conv_strides[conv_index]
+            conv_index += 1
+            k = w.shape[2]
+            xs = x[:, 0, 0]  # [n, W, Cin]
+            w_out = want.shape[3]
+            windows = np.stack([xs[:, p * stride:p * stride + k, :] for p in range(w_out)], axis=1)  # [n, Wout, k, Cin]
+            acc = np.einsum("npkc,okc->npo", windows, w[:, 0]) + b
+            want = want[:, 0, 0]
+        relu = n < len(layers) - 1
+        mismatches = {}
+        for label, fn in (("gemmlowp_double_rounding", requantize_double), ("single_rounding", requantize_single),
+                          ("float64_round", None)):
+            y = np.empty_like(acc)
+            for c in range(w.shape[0]):
+                # the kernel's double effective scale s_in * s_w[c] / s_out (per channel)
+                effective = s_in * s_w[c if len(s_w) > 1 else 0] / s_out
+                if fn is None:  # round(double(acc) * effective), std::round = half away from zero
+                    v = acc[..., c].astype(np.float64) * effective
+                    y[..., c] = (np.sign(v) * np.floor(np.abs(v) + 0.5)).astype(np.int64)
+                else:
+                    m, sh = quantize_multiplier(effective)
+                    y[..., c] = fn(acc[..., c], m, sh)
+            y = np.clip(y + z_out, z_out if relu else -128, 127)
+            mismatches[label] = int(np.count_nonzero(y != want))
+        result.append({"op_index": int(op["index"]), "op": op["op_name"], "output": do["name"],
+                       "values": int(want.size), "mismatches": mismatches})
+    return result
+
+
+# ---------------------------------------------------------------------------------------------
+# Fixtures
+
+
+def write_ref_bin(path, tflite_sha, xq, out_q, pre_q, in_qp, out_qp, pre_qp):
+    n, beams = xq.shape[0], xq.shape[1]
+    pre_len = 0 if pre_q is None else pre_q.shape[1]
+    header = REF_MAGIC + struct.pack("<IIIII", REF_VERSION, n, beams, out_q.shape[1], pre_len)
+    header += struct.pack("<fifi", in_qp[0], in_qp[1], out_qp[0], out_qp[1])
+    header += struct.pack("<fi", *(pre_qp if pre_q is not None else (0.0, 0)))
+    header += bytes.fromhex(tflite_sha)
+    with open(path, "wb") as f:
+        f.write(header)
+        for i in range(n):
+            f.write(xq[i].reshape(-1).astype(np.int8).tobytes())
+            f.write(out_q[i].astype(np.int8).tobytes())
+            if pre_q is not None:
+                f.write(pre_q[i].astype(np.int8).tobytes())
+
+
+def params_json(content, tflite_name, tanh_lut):
+    it = interpreter(content, "ref")
+    tensors = []
+    for d in sorted(it.get_tensor_details(), key=lambda d: d["index"]):
+        tensors.append({"index": int(d["index"]), "name": d["name"], "shape": [int(s) for s in d["shape"]],
+                        "dtype": np.dtype(d["dtype"]).name, **quant(d)})
+    ops = [{"index": int(op["index"]), "op": op["op_name"], "inputs": [int(t) for t in op["inputs"]],
+            "outputs": [int(t) for t in op["outputs"]]} for op in it._get_ops_details()]
+    tanh = find_op(it, "TANH")
+    ti, to = (it._get_tensor_details(int(tanh[k][0]), 0) for k in ("inputs", "outputs"))
+    return {
+        "model": tflite_name,
+        "note": "Every tensor of the int8 .tflite as LiteRT reads it: scales / zero points (per output channel for "
+                "weights, quantized_dimension = the channel axis), then the op list (tensor indices, -1 = absent). "
+                "tanh_lut[i] = int8 TANH output for input i - 128 (LiteRT BUILTIN_REF, all 256 inputs).",
+        "input": quant(it.get_input_details()[0]),
+        "output": quant(it.get_output_details()[0]),
+        "tanh": {"input": {**quant(ti), "tensor": int(tanh["inputs"][0])},
+                 "output": {**quant(to), "tensor": int(tanh["outputs"][0])},
+                 "lut": [int(v) for v in tanh_lut]},
+        "tensors": tensors,
+        "ops": ops,
+    }
+
+
+def tf2onnx_qdq(tflite_path, onnx_path):
+    cmd = [sys.executable, "-m", "tf2onnx.convert", "--tflite", tflite_path, "--output", onnx_path, "--opset", "13"]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise ReferenceError(f"{tflite_path}: tf2onnx failed ({' '.join(cmd)}):\n{done.stderr[-2000:]}")
+    import make_models
+    import onnx
+    # tf2onnx numbers the names it makes up from a process-wide counter; renumber them (as train.py does)
+    proto = make_models.canonical_names(make_models.canonical_constants(onnx.load(onnx_path)))
+    # tf2onnx writes the absolute path of the .tflite here; keep only its name so the bytes do not
+    # depend on where the script ran
+    proto.graph.doc_string = f"converted from {os.path.basename(tflite_path)}: python -m tf2onnx.convert --tflite --opset 13"
+    onnx.checker.check_model(proto)
+    onnx.save(proto, onnx_path)
+    ops = sorted({n.op_type for n in proto.graph.node})
+    return proto, ops
+
+
+def run_qdq(onnx_path, xq, optimized):
+    import onnxruntime as ort
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = 1
+    if not optimized:
+        opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL
+    sess = ort.InferenceSession(onnx_path, opts, providers=["CPUExecutionProvider"])
+    i = sess.get_inputs()[0]
+    if i.type != "tensor(int8)":
+        raise ReferenceError(f"{onnx_path}: input {i.name} is {i.type}, want tensor(int8) (an int8-io conversion)")
+    return np.concatenate([sess.run(None, {i.name: xq[k:k + 1]})[0].reshape(1, -1) for k in range(len(xq))])
+
+
+# ---------------------------------------------------------------------------------------------
+# Accuracy
+
+
+def physical_errors(q, qp, fp32, meta, path):
+    """int8 output vs fp32 output, in degrees (steering) and m/s (speed)."""
+    deq = (q.astype(np.float64) - qp[1]) * qp[0]
+    steer_scale = meta_float(meta, "tinylidar.output.steering.scale", path)
+    speed_scale = meta_float(meta, "tinylidar.output.speed.scale", path)
+    # offsets cancel in the difference; read them anyway so a missing key is reported
+    meta_float(meta, "tinylidar.output.steering.offset", path)
+    meta_float(meta, "tinylidar.output.speed.offset", path)
+    d = deq - fp32.astype(np.float64)
+    steer_deg = np.abs(d[:, 0] * steer_scale) * 180.0 / math.pi
+    speed = np.abs(d[:, 1] * speed_scale)
+    return {"steering_mae_deg": float(steer_deg.mean()), "steering_max_deg": float(steer_deg.max()),
+            "speed_mae_m_s": float(speed.mean()), "speed_max_m_s": float(speed.max())}
+
+
+def step_histogram(a, b):
+    d = np.abs(a.astype(int) - b.astype(int))
+    values, counts = np.unique(d, return_counts=True)
+    return {str(int(v)): int(c) for v, c in zip(values, counts)}
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+def process(name, scans, out_dir, log):
+    import tensorflow as tf
+    path = os.path.join(HERE, f"{name}.onnx")
+    if not os.path.exists(path):
+        raise ReferenceError(f"{path}: model not found")
+    kind = name.rsplit("_", 1)[0]
+    if kind not in ("tinylidarnet", "mlp256"):
+        raise ReferenceError(f"{name}: unknown model kind {kind!r}")
+    proto, meta = onnx_metadata(path)
+    beams = int(meta_float(meta, "tinylidar.scan.beams", path))
+    decimation = int(meta_float(meta, "tinylidar.scan.decimation", path))
+    x = model_inputs(scans, decimation, beams, path)
+    t0 = time.time()
+
+    # Fresh Keras name counters, so the layer (and .tflite tensor) names do not depend on which models
+    # this process converted before: the bytes of <name>_int8.tflite must not depend on --models.
+    tf.keras.backend.clear_session()
+    tf.keras.utils.set_random_seed(SEED)
+    model, fixed = keras_from_onnx(kind, beams, proto, path)
+    fp32 = run_onnx(path, x)
+    keras_out = model.predict(x, batch_size=100, verbose=0)
+    keras_err = float(np.max(np.abs(keras_out - fp32)))
+    if keras_err > KERAS_ONNX_TOLERANCE:
+        raise ReferenceError(f"{path}: Keras with the ONNX weights differs from onnxruntime by {keras_err:.3g} "
+                             f"(> {KERAS_ONNX_TOLERANCE}) on {SCANS_PATH}")
+    log(f"{name}: {beams} beams, decimation {decimation}, max |Keras - onnxruntime| {keras_err:.2e}")
+
+    content = convert(fixed, x)
+    again = convert(fixed, x)
+    reproducible = content == again
+    tflite_name = f"{name}_int8.tflite"
+    tflite_path = os.path.join(out_dir, tflite_name)
+    with open(tflite_path, "wb") as f:
+        f.write(content)
+    tflite_sha = sha256_bytes(content)
+    log(f"{name}: converted ({len(content)} B, sha256 {tflite_sha[:16]}.., second conversion "
+        f"{'identical' if reproducible else 'DIFFERS: ' + sha256_bytes(again)[:16]})")
+
+    it = interpreter(content, "ref")
+    in_d, out_d = it.get_input_details()[0], it.get_output_details()[0]
+    in_qp = (quant(in_d)["scales"][0], quant(in_d)["zero_points"][0])
+    out_qp = (quant(out_d)["scales"][0], quant(out_d)["zero_points"][0])
+    xq = quantize_input(x, *in_qp)
+    quantize_mismatch = check_input_quantization(fixed, x, in_qp[0], in_qp[1], name)
+    if quantize_mismatch:
+        raise ReferenceError(f"{name}: quantize_input differs from TFLite's QUANTIZE op in {quantize_mismatch} values")
+
+    out_default, _ = run_litert(content, xq, "default")
+    out_ref, pre_ref = run_litert(content, xq, "ref", want_pretanh=True)
+    tanh_d = find_op(interpreter(content, "ref"), "TANH")
+    it_ref = interpreter(content, "ref")
+    ti = it_ref._get_tensor_details(int(tanh_d["inputs"][0]), 0)
+    to = it_ref._get_tensor_details(int(tanh_d["outputs"][0]), 0)
+    tanh_qp_in = (quant(ti)["scales"][0], quant(ti)["zero_points"][0])
+    tanh_qp_out = (quant(to)["scales"][0], quant(to)["zero_points"][0])
+    lut_ref = tanh_lut_from_litert(content, "ref")
+    lut_default = tanh_lut_from_litert(content, "default")
+    lut_formula = tanh_lut_formula(*tanh_qp_in, *tanh_qp_out)
+    lut_on_scans = int(np.count_nonzero(lut_ref[pre_ref.astype(int) + 128] != out_ref))
+    if lut_on_scans:
+        raise ReferenceError(f"{name}: the cut-down TANH model disagrees with the full model on {lut_on_scans} outputs")
+    import make_models
+    strides = [stride for _, _, stride in make_models.CONV_LAYERS] if kind == "tinylidarnet" else []
+    requant_check = check_requantization(content, xq, strides)
+
+    report = {
+        "onnx": os.path.basename(path), "onnx_sha256": sha256(path), "beams": beams, "decimation": decimation,
+        "keras_vs_onnxruntime_max_abs": keras_err,
+        "tflite": tflite_name, "tflite_sha256": tflite_sha, "tflite_bytes": len(content),
+        "conversion_reproducible": reproducible,
+        "input_quantization": {"scale": in_qp[0], "zero_point": in_qp[1],
+                               "mismatches_vs_tflite_quantize_op": quantize_mismatch},
+        "output_quantization": {"scale": out_qp[0], "zero_point": out_qp[1]},
+        "tanh": {"input_scale": tanh_qp_in[0], "input_zero_point": tanh_qp_in[1],
+                 "output_scale": tanh_qp_out[0], "output_zero_point": tanh_qp_out[1],
+                 "lut_ref_vs_formula_mismatches": int(np.count_nonzero(lut_ref != lut_formula)),
+                 "lut_ref_vs_default_mismatches": int(np.count_nonzero(lut_ref != lut_default))},
+        "requantization_vs_ref": requant_check,
+        "accuracy_vs_fp32": {"default": physical_errors(out_default, out_qp, fp32, meta, path),
+                             "builtin_ref": physical_errors(out_ref, out_qp, fp32, meta, path)},
+        "default_vs_ref": {"scans_differing": int(np.count_nonzero(np.any(out_default != out_ref, axis=1))),
+                           "values_differing": int(np.count_nonzero(out_default != out_ref)),
+                           "step_histogram": step_histogram(out_default, out_ref)},
+    }
+
+    if name in FIXTURE_MODELS:
+        ref_name = f"{name}_int8_litert_ref.bin"
+        write_ref_bin(os.path.join(out_dir, ref_name), tflite_sha, xq, out_ref, pre_ref, in_qp, out_qp, tanh_qp_in)
+        params_name = f"{name}_int8_params.json"
+        with open(os.path.join(out_dir, params_name), "w") as f:
+            json.dump(params_json(content, tflite_name, lut_ref), f, indent=1)
+            f.write("\n")
+        qdq_name = f"{name}_int8_qdq.onnx"
+        qdq_path = os.path.join(out_dir, qdq_name)
+        qdq_proto, qdq_ops = tf2onnx_qdq(tflite_path, qdq_path)
+        with tempfile.TemporaryDirectory() as tmp:
+            again_path = os.path.join(tmp, qdq_name)
+            tf2onnx_qdq(tflite_path, again_path)
+            qdq_reproducible = sha256(again_path) == sha256(qdq_path)
+        qdq = {}
+        for label, optimized in (("ort_optimized", True), ("ort_no_optimization", False)):
+            got = run_qdq(qdq_path, xq, optimized)
+            if got.dtype != np.int8:
+                raise ReferenceError(f"{qdq_path}: output is {got.dtype}, want int8")
+            qdq[label] = {"bit_identical_values": int(np.count_nonzero(got == out_ref)), "values": int(out_ref.size),
+                          "step_histogram": step_histogram(got, out_ref)}
+        report["fixtures"] = {
+            "litert_ref": ref_name, "litert_ref_bytes": os.path.getsize(os.path.join(out_dir, ref_name)),
+            "params": params_name,
+            "qdq_onnx": qdq_name, "qdq_onnx_sha256": sha256(qdq_path), "qdq_onnx_bytes": os.path.getsize(qdq_path),
+            "qdq_reproducible": qdq_reproducible, "qdq_ops": qdq_ops, "qdq_vs_litert_ref": qdq,
+        }
+    log(f"{name}: done in {time.time() - t0:.0f} s")
+    return report
+
+
+def print_table(models, log):
+    log("")
+    log("int8 vs fp32 (onnxruntime) on the 400 recorded scans; default = LiteRT default resolver (XNNPACK), "
+        "ref = BUILTIN_REF")
+    log(f"{'model':<16}{'resolver':<9}{'steer MAE deg':>14}{'steer max deg':>14}{'speed MAE m/s':>14}"
+        f"{'speed max m/s':>14}   default!=ref (values, steps)")
+    for name, r in models.items():
+        for res in ("default", "builtin_ref"):
+            a = r["accuracy_vs_fp32"][res]
+            extra = ""
+            if res == "default":
+                dv = r["default_vs_ref"]
+                extra = f"   {dv['values_differing']}/800 {dv['step_histogram']}"
+            log(f"{name:<16}{res:<9}{a['steering_mae_deg']:>14.4f}{a['steering_max_deg']:>14.4f}"
+                f"{a['speed_mae_m_s']:>14.4f}{a['speed_max_m_s']:>14.4f}{extra}")
+    for name, r in models.items():
+        fx = r.get("fixtures")
+        if fx:
+            q = fx["qdq_vs_litert_ref"]
+            log(f"{name}: QDQ ONNX vs BUILTIN_REF bit-identical: optimized ORT "
+                f"{q['ort_optimized']['bit_identical_values']}/{q['ort_optimized']['values']}, "
+                f"no-optimization ORT {q['ort_no_optimization']['bit_identical_values']}/"
+                f"{q['ort_no_optimization']['values']}")
+
+
+def markdown(report, out_dir):
+    """The README tables (files, accuracy, checks) from a written report."""
+    lines = ["| file | bytes | sha256 |", "|---|---|---|"]
+    names = sorted(f for f in os.listdir(out_dir) if f.endswith((".tflite", ".onnx", ".bin", ".json")))
+    for f in names:
+        path = os.path.join(out_dir, f)
+        lines.append(f"| {f} | {os.path.getsize(path)} | {sha256(path)} |")
+    for name, r in report["models"].items():
+        lines.append(f"| (source) models/{r['onnx']} | {os.path.getsize(os.path.join(HERE, r['onnx']))} | {r['onnx_sha256']} |")
+    lines.append(f"| (source) {report['scans']['file']} | {os.path.getsize(SCANS_PATH)} | {report['scans']['sha256']} |")
+    lines += ["", "| model | resolver | steering MAE deg | steering max deg | speed MAE m/s | speed max m/s |",
+              "|---|---|---|---|---|---|"]
+    for name, r in report["models"].items():
+        for res, label in (("default", "default (XNNPACK)"), ("builtin_ref", "BUILTIN_REF")):
+            a = r["accuracy_vs_fp32"][res]
+            lines.append(f"| {name} | {label} | {a['steering_mae_deg']:.3f} | {a['steering_max_deg']:.3f} | "
+                         f"{a['speed_mae_m_s']:.4f} | {a['speed_max_m_s']:.4f} |")
+    lines += ["", "| model | default != REF (of 800 values) | steps (count) | QDQ ONNX in onnxruntime == REF | "
+              "CONV_2D mismatches double / single rounding | FC mismatches double / single / float64 round |",
+              "|---|---|---|---|---|---|"]
+    for name, r in report["models"].items():
+        d = r["default_vs_ref"]
+        steps = ", ".join(f"{k}: {v}" for k, v in d["step_histogram"].items())
+        fx = r.get("fixtures")
+        qdq = (f"{fx['qdq_vs_litert_ref']['ort_optimized']['bit_identical_values']}/800 (no graph opt: "
+               f"{fx['qdq_vs_litert_ref']['ort_no_optimization']['bit_identical_values']}/800)") if fx else "-"
+        tot = {}
+        for layer in r["requantization_vs_ref"]:
+            t = tot.setdefault(layer["op"], {"values": 0})
+            t["values"] += layer["values"]
+            for k, v in layer["mismatches"].items():
+                t[k] = t.get(k, 0) + v
+        conv = tot.get("CONV_2D")
+        conv_s = f"{conv['gemmlowp_double_rounding']} / {conv['single_rounding']} of {conv['values']}" if conv else "-"
+        fc = tot["FULLY_CONNECTED"]
+        fc_s = f"{fc['gemmlowp_double_rounding']} / {fc['single_rounding']} / {fc['float64_round']} of {fc['values']}"
+        lines.append(f"| {name} | {d['values_differing']} | {steps} | {qdq} | {conv_s} | {fc_s} |")
+    return "\n".join(lines)
+
+
+def versions():
+    import importlib.metadata as md
+    out = {}
+    for pkg in ("tensorflow-cpu", "ai-edge-litert", "tf2onnx", "onnx", "onnxruntime", "numpy", "mcap", "mcap-ros2-support"):
+        try:
+            out[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            out[pkg] = None
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--models", nargs="+", default=ALL_MODELS, metavar="NAME", help="models (default: all six)")
+    parser.add_argument("--out", default=os.path.join(HERE, "quantized"), help="output folder (default models/quantized)")
+    parser.add_argument("--markdown", action="store_true",
+                        help="only print the README tables from the written report and files, convert nothing")
+    args = parser.parse_args()
+    if args.markdown:
+        with open(os.path.join(args.out, "tflite_int8_report.json")) as f:
+            print(markdown(json.load(f), args.out))
+        return 0
+    for name in args.models:
+        if name not in ALL_MODELS:
+            print(f"error: unknown model {name!r}; known: {', '.join(ALL_MODELS)}", file=sys.stderr)
+            return 2
+    import tensorflow as tf
+    tf.config.threading.set_inter_op_parallelism_threads(1)
+    tf.config.threading.set_intra_op_parallelism_threads(1)
+    os.makedirs(args.out, exist_ok=True)
+
+    def log(msg):
+        print(msg, flush=True)
+
+    try:
+        scans = load_scans()
+        models = {}
+        report_path = os.path.join(args.out, "tflite_int8_report.json")
+        if os.path.exists(report_path) and set(args.models) != set(ALL_MODELS):
+            with open(report_path) as f:
+                models = json.load(f).get("models", {})  # keep the other models' entries
+        for name in args.models:
+            models[name] = process(name, scans, args.out, log)
+        models = {k: models[k] for k in ALL_MODELS if k in models}
+    except ReferenceError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    report = {"scans": {"file": os.path.relpath(SCANS_PATH, os.path.dirname(HERE)), "sha256": sha256(SCANS_PATH),
+                        "count": int(len(scans)), "clip_m": [0.0, RANGE_MAX_M]},
+              "versions": versions(), "models": models}
+    with open(report_path, "w") as f:
+        json.dump(report, f, indent=1)
+        f.write("\n")
+    print_table(models, log)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
