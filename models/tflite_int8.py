@@ -673,6 +673,77 @@ def print_table(models, log):
                 f"{q['ort_no_optimization']['values']}")
 
 
+def read_ref_bin(path):
+    """Parses a `_litert_ref.bin` by its documented layout (README.md); returns header dict and rows."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if len(data) < 84 or data[:8] != REF_MAGIC:
+        raise ReferenceError(f"{path}: not a litert_ref file (magic {data[:8]!r}, {len(data)} bytes)")
+    version, n, in_len, out_len, pre_len = struct.unpack_from("<5I", data, 8)
+    if version != REF_VERSION:
+        raise ReferenceError(f"{path}: version {version}, this script reads {REF_VERSION}")
+    s_in, z_in, s_out, z_out, s_pre, z_pre = struct.unpack_from("<fififi", data, 28)
+    row = in_len + out_len + pre_len
+    if len(data) != 84 + n * row:
+        raise ReferenceError(f"{path}: {len(data)} bytes, header says {84 + n * row}")
+    rows = np.frombuffer(data, dtype=np.int8, offset=84).reshape(n, row)
+    return {"n": n, "in_len": in_len, "out_len": out_len, "pre_len": pre_len, "input": (s_in, z_in),
+            "output": (s_out, z_out), "pre": (s_pre, z_pre), "tflite_sha256": data[52:84].hex()}, rows
+
+
+def verify(out_dir, names, log):
+    """Re-checks the committed files without converting anything: each models/<name>.onnx is the one the
+    report was made from (a retrained model makes the fixtures stale), the sha256 in each
+    `_litert_ref.bin` header matches its .tflite, the stored inputs are the recorded scans quantized by
+    the documented rule, and LiteRT BUILTIN_REF on those inputs gives the stored outputs and pre-TANH
+    values. Returns the number of failed checks."""
+    scans = load_scans()
+    failures = 0
+    report_path = os.path.join(out_dir, "tflite_int8_report.json")
+    if not os.path.exists(report_path):
+        raise ReferenceError(f"{report_path}: missing; run models/tflite_int8.py")
+    with open(report_path) as f:
+        made_from = {k: v["onnx_sha256"] for k, v in json.load(f)["models"].items()}
+    for name in names:
+        onnx_path = os.path.join(HERE, f"{name}.onnx")
+        if made_from.get(name) != sha256(onnx_path):
+            log(f"FAIL {onnx_path}: sha256 {sha256(onnx_path)[:16]}.. is not the one {report_path} was made from "
+                f"({str(made_from.get(name))[:16]}..): re-run models/tflite_int8.py")
+            failures += 1
+        if name not in FIXTURE_MODELS:
+            continue
+        ref_path = os.path.join(out_dir, f"{name}_int8_litert_ref.bin")
+        tflite_path = os.path.join(out_dir, f"{name}_int8.tflite")
+        for p in (ref_path, tflite_path):
+            if not os.path.exists(p):
+                raise ReferenceError(f"{p}: missing; run models/tflite_int8.py --models {name}")
+        head, rows = read_ref_bin(ref_path)
+        with open(tflite_path, "rb") as f:
+            content = f.read()
+        problems = []
+        if head["tflite_sha256"] != sha256_bytes(content):
+            problems.append(f"header sha256 {head['tflite_sha256'][:16]}.. is not {tflite_path}'s {sha256_bytes(content)[:16]}..")
+        _, meta = onnx_metadata(os.path.join(HERE, f"{name}.onnx"))
+        decimation = int(meta_float(meta, "tinylidar.scan.decimation", name))
+        x = model_inputs(scans, decimation, head["in_len"], ref_path)
+        xq = rows[:, :head["in_len"]].reshape(head["n"], head["in_len"], 1)
+        want_q = quantize_input(x, *head["input"])
+        if not np.array_equal(want_q, xq):
+            problems.append(f"{int(np.count_nonzero(want_q != xq))} stored input values differ from the quantized recorded scans")
+        out, pre = run_litert(content, np.ascontiguousarray(xq), "ref", want_pretanh=head["pre_len"] > 0)
+        o = head["in_len"]
+        if not np.array_equal(out, rows[:, o:o + head["out_len"]]):
+            problems.append("BUILTIN_REF outputs differ from the stored ones")
+        if head["pre_len"] and not np.array_equal(pre, rows[:, o + head["out_len"]:]):
+            problems.append("BUILTIN_REF pre-TANH values differ from the stored ones")
+        for p in problems:
+            log(f"FAIL {ref_path}: {p}")
+        if not problems:
+            log(f"ok   {ref_path}: {head['n']} rows reproduce (sha256, inputs, outputs, pre-TANH)")
+        failures += len(problems)
+    return failures
+
+
 def markdown(report, out_dir):
     """The README tables (files, accuracy, checks) from a written report."""
     lines = ["| file | bytes | sha256 |", "|---|---|---|"]
@@ -728,9 +799,18 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--models", nargs="+", default=ALL_MODELS, metavar="NAME", help="models (default: all six)")
     parser.add_argument("--out", default=os.path.join(HERE, "quantized"), help="output folder (default models/quantized)")
+    parser.add_argument("--verify", action="store_true",
+                        help="only re-check the written _litert_ref.bin fixtures against LiteRT (fast, converts nothing)")
     parser.add_argument("--markdown", action="store_true",
                         help="only print the README tables from the written report and files, convert nothing")
     args = parser.parse_args()
+    if args.verify:
+        try:
+            failures = verify(args.out, args.models, lambda m: print(m, flush=True))
+        except ReferenceError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 1
+        return 1 if failures else 0
     if args.markdown:
         with open(os.path.join(args.out, "tflite_int8_report.json")) as f:
             print(markdown(json.load(f), args.out))
