@@ -275,6 +275,32 @@ def check_input_quantization(fixed_model, x, scale, zero_point, name):
     return mismatches
 
 
+def layer_options(content):
+    """{op position: options} for CONV_2D / FULLY_CONNECTED, read from the flatbuffer: stride, padding,
+    fused activation. Fails on anything the requantization check does not model."""
+    from ai_edge_litert import schema_py_generated as fb
+    model = fb.ModelT.InitFromObj(fb.Model.GetRootAsModel(content, 0))
+    if len(model.subgraphs) != 1:
+        raise ReferenceError(f"model has {len(model.subgraphs)} subgraphs, want 1")
+    activations = {fb.ActivationFunctionType.NONE: "none", fb.ActivationFunctionType.RELU: "relu"}
+    out = {}
+    for i, op in enumerate(model.subgraphs[0].operators):
+        code = model.operatorCodes[op.opcodeIndex].builtinCode
+        o = op.builtinOptions
+        if code not in (fb.BuiltinOperator.CONV_2D, fb.BuiltinOperator.FULLY_CONNECTED):
+            continue
+        if o.fusedActivationFunction not in activations:
+            raise ReferenceError(f"op {i}: fused activation {o.fusedActivationFunction} is not NONE or RELU")
+        entry = {"fused_activation": activations[o.fusedActivationFunction]}
+        if code == fb.BuiltinOperator.CONV_2D:
+            if o.padding != fb.Padding.VALID or o.strideH != 1 or o.dilationWFactor != 1 or o.dilationHFactor != 1:
+                raise ReferenceError(f"op {i} (CONV_2D): padding {o.padding}, stride_h {o.strideH}, dilation "
+                                     f"{o.dilationHFactor}x{o.dilationWFactor}: want VALID, 1, 1x1")
+            entry.update({"padding": "VALID", "stride_w": int(o.strideW)})
+        out[i] = entry
+    return out
+
+
 def tanh_lut_from_litert(content, resolver):
     """TFLite's int8 TANH on all 256 inputs, from a copy of the model cut down to its TANH op."""
     import flatbuffers
@@ -365,13 +391,12 @@ def requantize_single(acc, multiplier, shift):
     return (prod + (np.int64(1) << (total - 1))) >> total
 
 
-def check_requantization(content, xq, conv_strides):
+def check_requantization(content, xq):
     """Recomputes every CONV_2D and FULLY_CONNECTED of BUILTIN_REF from its captured int8 input, the int8
-    weights and int32 bias, once with gemmlowp double rounding and once with single rounding; returns
-    the mismatch count of each per op, plus a third candidate: round(double(acc) * s_in * s_w / s_out),
-    which LiteRT's reference per-channel FULLY_CONNECTED uses (reference_integer_ops::FullyConnectedPerChannel,
-    float-scale overload). Every layer but the last is followed by a fused ReLU (clamp at the
-    output zero point). `conv_strides` are the CONV_2D strides in graph order (make_models.CONV_LAYERS)."""
+    weights and int32 bias (stride, VALID padding and fused ReLU from the op options), once with gemmlowp
+    double rounding and once with single rounding; returns the mismatch count of each per op, plus a
+    third candidate: round(double(acc) * s_in * s_w / s_out), which LiteRT's reference per-channel
+    FULLY_CONNECTED uses (reference_integer_ops::FullyConnectedPerChannel, float-scale overload)."""
     it = interpreter(content, "ref", preserve=True)
     layers = [op for op in it._get_ops_details() if op["op_name"] in ("CONV_2D", "FULLY_CONNECTED")]
     inp = it.get_input_details()[0]
@@ -382,9 +407,10 @@ def check_requantization(content, xq, conv_strides):
         for op in layers:
             captured[op["index"]][0].append(it.get_tensor(int(op["inputs"][0])).astype(np.int64))
             captured[op["index"]][1].append(it.get_tensor(int(op["outputs"][0])).astype(np.int64))
+    options = layer_options(content)
     result = []
-    conv_index = 0
-    for n, op in enumerate(layers):
+    for op in layers:
+        opts = options[int(op["index"])]
         ti, tw, tb = (int(t) for t in op["inputs"])
         di, dw, do = (it._get_tensor_details(t, 0) for t in (ti, tw, int(op["outputs"][0])))
         s_in, z_in = quant(di)["scales"][0], quant(di)["zero_points"][0]
@@ -399,15 +425,14 @@ def check_requantization(content, xq, conv_strides):
             want = want.reshape(len(want), -1)
         else:
             # NHWC input [1, 1, W, Cin], filter [Cout, 1, k, Cin], VALID padding
-            stride = conv_strides[conv_index]
-            conv_index += 1
+            stride = opts["stride_w"]
             k = w.shape[2]
             xs = x[:, 0, 0]  # [n, W, Cin]
             w_out = want.shape[3]
             windows = np.stack([xs[:, p * stride:p * stride + k, :] for p in range(w_out)], axis=1)  # [n, Wout, k, Cin]
             acc = np.einsum("npkc,okc->npo", windows, w[:, 0]) + b
             want = want[:, 0, 0]
-        relu = n < len(layers) - 1
+        relu = opts["fused_activation"] == "relu"
         mismatches = {}
         for label, fn in (("gemmlowp_double_rounding", requantize_double), ("single_rounding", requantize_single),
                           ("float64_round", None)):
@@ -424,7 +449,7 @@ def check_requantization(content, xq, conv_strides):
             y = np.clip(y + z_out, z_out if relu else -128, 127)
             mismatches[label] = int(np.count_nonzero(y != want))
         result.append({"op_index": int(op["index"]), "op": op["op_name"], "output": do["name"],
-                       "values": int(want.size), "mismatches": mismatches})
+                       "values": int(want.size), "mismatches": mismatches, **opts})
     return result
 
 
@@ -448,7 +473,15 @@ def write_ref_bin(path, tflite_sha, xq, out_q, pre_q, in_qp, out_qp, pre_qp):
                 f.write(pre_q[i].astype(np.int8).tobytes())
 
 
-def params_json(content, tflite_name, tanh_lut):
+RULES = {
+    "gemmlowp_double_rounding": "RoundingDivideByPOT(SaturatingRoundingDoublingHighMul(acc * 2^max(shift, 0), "
+                                "multiplier[c]), max(-shift, 0))",
+    "single_rounding": "(acc * multiplier[c] + 2^(30 - shift)) >> (31 - shift)",
+    "float64_round": "round(double(acc) * effective_scale[c]), half away from zero",
+}
+
+
+def params_json(content, tflite_name, tanh_lut, requant_check):
     it = interpreter(content, "ref")
     tensors = []
     for d in sorted(it.get_tensor_details(), key=lambda d: d["index"]):
@@ -458,16 +491,39 @@ def params_json(content, tflite_name, tanh_lut):
             "outputs": [int(t) for t in op["outputs"]]} for op in it._get_ops_details()]
     tanh = find_op(it, "TANH")
     ti, to = (it._get_tensor_details(int(tanh[k][0]), 0) for k in ("inputs", "outputs"))
+    measured = {layer["op_index"]: layer["mismatches"] for layer in requant_check}
+    layers = []
+    for index, opts in sorted(layer_options(content).items()):
+        op = it._get_op_details(index)
+        t_in, t_w, t_b = (int(t) for t in op["inputs"])
+        t_out = int(op["outputs"][0])
+        s_in = quant(it._get_tensor_details(t_in, 0))["scales"][0]
+        s_out = quant(it._get_tensor_details(t_out, 0))["scales"][0]
+        s_w = quant(it._get_tensor_details(t_w, 0))["scales"]
+        effective = [s_in * sw / s_out for sw in s_w]  # double, as the kernels compute it
+        mult_shift = [quantize_multiplier(e) for e in effective]
+        layers.append({
+            "op_index": index, "op": op["op_name"], "input": t_in, "weights": t_w, "bias": t_b, "output": t_out,
+            **opts,
+            # the rules that reproduced BUILTIN_REF exactly on all recorded scans (check_requantization)
+            "requantization_matching_ref": {rule: RULES[rule] for rule, count in measured[index].items() if count == 0},
+            "effective_scale": effective,
+            "multiplier": [m for m, _ in mult_shift], "shift": [sh for _, sh in mult_shift],
+        })
     return {
         "model": tflite_name,
         "note": "Every tensor of the int8 .tflite as LiteRT reads it: scales / zero points (per output channel for "
                 "weights, quantized_dimension = the channel axis), then the op list (tensor indices, -1 = absent). "
-                "tanh_lut[i] = int8 TANH output for input i - 128 (LiteRT BUILTIN_REF, all 256 inputs).",
+                "tanh.lut[i] = int8 TANH output for input i - 128 (LiteRT BUILTIN_REF, all 256 inputs). layers: per "
+                "CONV_2D / FULLY_CONNECTED the options from the flatbuffer, the per-channel effective scale "
+                "s_in * s_w[c] / s_out (double) and TFLite's QuantizeMultiplier of it (Q31 multiplier, shift), "
+                "and the requantization rule(s) that reproduced BUILTIN_REF on every recorded scan (README.md).",
         "input": quant(it.get_input_details()[0]),
         "output": quant(it.get_output_details()[0]),
         "tanh": {"input": {**quant(ti), "tensor": int(tanh["inputs"][0])},
                  "output": {**quant(to), "tensor": int(tanh["outputs"][0])},
                  "lut": [int(v) for v in tanh_lut]},
+        "layers": layers,
         "tensors": tensors,
         "ops": ops,
     }
@@ -593,9 +649,7 @@ def process(name, scans, out_dir, log):
     lut_on_scans = int(np.count_nonzero(lut_ref[pre_ref.astype(int) + 128] != out_ref))
     if lut_on_scans:
         raise ReferenceError(f"{name}: the cut-down TANH model disagrees with the full model on {lut_on_scans} outputs")
-    import make_models
-    strides = [stride for _, _, stride in make_models.CONV_LAYERS] if kind == "tinylidarnet" else []
-    requant_check = check_requantization(content, xq, strides)
+    requant_check = check_requantization(content, xq)
 
     report = {
         "onnx": os.path.basename(path), "onnx_sha256": sha256(path), "beams": beams, "decimation": decimation,
@@ -622,7 +676,7 @@ def process(name, scans, out_dir, log):
         write_ref_bin(os.path.join(out_dir, ref_name), tflite_sha, xq, out_ref, pre_ref, in_qp, out_qp, tanh_qp_in)
         params_name = f"{name}_int8_params.json"
         with open(os.path.join(out_dir, params_name), "w") as f:
-            json.dump(params_json(content, tflite_name, lut_ref), f, indent=1)
+            json.dump(params_json(content, tflite_name, lut_ref, requant_check), f, indent=1)
             f.write("\n")
         qdq_name = f"{name}_int8_qdq.onnx"
         qdq_path = os.path.join(out_dir, qdq_name)
