@@ -61,6 +61,10 @@ FIXTURE_MODELS = {"tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_
 KERAS_ONNX_TOLERANCE = 1e-5
 SEED = 20261212
 
+# TensorFlow Lite Micro's Python interpreter (pip package tflite-micro) lives in its own venv; it runs
+# this same file in --tflm-worker mode (numpy + tflite_micro only).
+TFLM_PYTHON = os.environ.get("TINYLIDAR_TFLM_PYTHON", "/opt/tflmvenv/bin/python")
+
 REF_MAGIC = b"TLI8REF\0"
 REF_VERSION = 1
 
@@ -247,6 +251,41 @@ def run_litert(content, xq, resolver, want_pretanh=False):
     return np.stack(outs), (np.stack(pre) if pre else None)
 
 
+def run_tflm(tflite_path, xq, pre_tensor):
+    """Int8 outputs [n, 2] and pre-TANH values [n, 2] of TensorFlow Lite Micro on xq, via the worker."""
+    if not os.path.exists(TFLM_PYTHON):
+        raise ReferenceError(f"{TFLM_PYTHON}: no TFLM Python (make it with: python3 -m venv /opt/tflmvenv && "
+                             "/opt/tflmvenv/bin/pip install tflite-micro==0.dev20261023182759; or set "
+                             "TINYLIDAR_TFLM_PYTHON; or pass --no-tflm)")
+    with tempfile.TemporaryDirectory() as tmp:
+        src, dst = os.path.join(tmp, "in.npy"), os.path.join(tmp, "out.npz")
+        np.save(src, xq)
+        cmd = [TFLM_PYTHON, os.path.abspath(__file__), "--tflm-worker", tflite_path, src, dst, str(pre_tensor)]
+        done = subprocess.run(cmd, capture_output=True, text=True)
+        if done.returncode != 0:
+            raise ReferenceError(f"{tflite_path}: TFLM worker failed ({' '.join(cmd)}):\n{done.stderr[-2000:]}")
+        with np.load(dst) as z:
+            return z["out"], z["pre"], str(z["version"])
+
+
+def tflm_worker(tflite_path, src, dst, pre_tensor):
+    """--tflm-worker: runs TFLM (kPreserveAllTensors) on the int8 inputs in `src`, writes `dst` (.npz)."""
+    import importlib.metadata as md
+    from tflite_micro import runtime
+    with open(tflite_path, "rb") as f:
+        content = f.read()
+    it = runtime.Interpreter.from_bytes(content, intrepreter_config=runtime.InterpreterConfig.kPreserveAllTensors)
+    xq = np.load(src)
+    outs, pres = [], []
+    for i in range(len(xq)):
+        it.set_input(xq[i:i + 1], 0)
+        it.invoke()
+        outs.append(it.get_output(0).reshape(-1).copy())
+        pres.append(it.GetTensor(pre_tensor, 0)["tensor_data"].reshape(-1).copy())
+    np.savez(dst, out=np.stack(outs), pre=np.stack(pres), version=md.version("tflite-micro"))
+    return 0
+
+
 def quant(detail):
     p = detail["quantization_parameters"]
     return {"scales": [float(s) for s in p["scales"]], "zero_points": [int(z) for z in p["zero_points"]],
@@ -303,6 +342,24 @@ def layer_options(content):
 
 def tanh_lut_from_litert(content, resolver):
     """TFLite's int8 TANH on all 256 inputs, from a copy of the model cut down to its TANH op."""
+    it = interpreter(tanh_only_model(content), resolver)
+    it.set_tensor(it.get_input_details()[0]["index"], np.arange(-128, 128, dtype=np.int8).reshape(1, 256))
+    it.invoke()
+    return it.get_tensor(it.get_output_details()[0]["index"]).reshape(-1).astype(int)
+
+
+def tanh_lut_from_tflm(content, out_dir_tmp):
+    """TFLite Micro's int8 TANH on all 256 inputs (same cut-down model, run by the TFLM worker)."""
+    path = os.path.join(out_dir_tmp, "tanh_only.tflite")
+    with open(path, "wb") as f:
+        f.write(tanh_only_model(content))
+    out_tensor = int(find_op(interpreter(content, "ref"), "TANH")["outputs"][0])
+    out, _, _ = run_tflm(path, np.arange(-128, 128, dtype=np.int8).reshape(1, 256), out_tensor)
+    return out.reshape(-1).astype(int)
+
+
+def tanh_only_model(content):
+    """The model cut down to its TANH op, input and output widened to [1, 256] (flatbuffer bytes)."""
     import flatbuffers
     from ai_edge_litert import schema_py_generated as fb
     model = fb.ModelT.InitFromObj(fb.Model.GetRootAsModel(content, 0))
@@ -320,10 +377,7 @@ def tanh_lut_from_litert(content, resolver):
     model.signatureDefs = None
     builder = flatbuffers.Builder(1024)
     builder.Finish(model.Pack(builder), file_identifier=b"TFL3")
-    it = interpreter(bytes(builder.Output()), resolver)
-    it.set_tensor(it.get_input_details()[0]["index"], np.arange(-128, 128, dtype=np.int8).reshape(1, 256))
-    it.invoke()
-    return it.get_tensor(it.get_output_details()[0]["index"]).reshape(-1).astype(int)
+    return bytes(builder.Output())
 
 
 def tanh_lut_formula(s_in, z_in, s_out, z_out):
@@ -453,6 +507,64 @@ def check_requantization(content, xq):
     return result
 
 
+def emulate(content, xq, fc_rule, lut):
+    """The whole int8 model in numpy from the .tflite's tensors: CONV_2D with gemmlowp double rounding,
+    FULLY_CONNECTED with `fc_rule` ("gemmlowp_double_rounding" or "float64_round"), TANH by `lut`.
+    Returns the int8 outputs [n, 2] and the TANH inputs [n, 2]: an executable statement of what each
+    runtime computes, checked against it."""
+    it = interpreter(content, "ref")
+    options = layer_options(content)
+    tensors = {}
+    x = np.asarray(xq, dtype=np.int64).reshape(len(xq), -1)
+    current = x
+    pre = None
+    for op in it._get_ops_details():
+        name = op["op_name"]
+        if name == "RESHAPE":
+            shape = it._get_tensor_details(int(op["outputs"][0]), 0)["shape"]
+            current = current.reshape((len(current),) + tuple(int(d) for d in shape[1:]))
+            continue
+        if name == "TANH":
+            pre = current.reshape(len(current), -1)
+            current = np.asarray(lut)[pre + 128]
+            continue
+        if name not in ("CONV_2D", "FULLY_CONNECTED"):
+            raise ReferenceError(f"op {op['index']} ({name}) is not emulated")
+        opts = options[int(op["index"])]
+        ti, tw, tb = (int(t) for t in op["inputs"])
+        di, dw, do = (it._get_tensor_details(t, 0) for t in (ti, tw, int(op["outputs"][0])))
+        s_in, z_in = quant(di)["scales"][0], quant(di)["zero_points"][0]
+        s_out, z_out = quant(do)["scales"][0], quant(do)["zero_points"][0]
+        s_w = quant(dw)["scales"]
+        w = tensors.setdefault(tw, it.get_tensor(tw).astype(np.int64))
+        b = it.get_tensor(tb).astype(np.int64) if tb >= 0 else np.zeros(w.shape[0], dtype=np.int64)
+        v = current - z_in
+        if name == "FULLY_CONNECTED":
+            acc = v.reshape(len(v), -1) @ w.T + b
+            rule = fc_rule
+        else:
+            k, stride = w.shape[2], opts["stride_w"]
+            xs = v.reshape(len(v), -1, w.shape[3])  # [n, W, Cin]
+            w_out = (xs.shape[1] - k) // stride + 1
+            windows = np.stack([xs[:, p * stride:p * stride + k, :] for p in range(w_out)], axis=1)
+            acc = np.einsum("npkc,okc->npo", windows, w[:, 0]) + b
+            rule = "gemmlowp_double_rounding"
+        y = np.empty_like(acc)
+        for c in range(w.shape[0]):
+            effective = s_in * s_w[c if len(s_w) > 1 else 0] / s_out
+            if rule == "float64_round":
+                f = acc[..., c].astype(np.float64) * effective
+                y[..., c] = (np.sign(f) * np.floor(np.abs(f) + 0.5)).astype(np.int64)
+            else:
+                m, sh = quantize_multiplier(effective)
+                y[..., c] = requantize_double(acc[..., c], m, sh)
+        lo = z_out if opts["fused_activation"] == "relu" else -128
+        current = np.clip(y + z_out, lo, 127)
+        if name == "CONV_2D":
+            current = current.reshape((len(current), 1) + current.shape[1:])  # back to [n, 1, W, C]
+    return current.reshape(len(current), -1), pre
+
+
 # ---------------------------------------------------------------------------------------------
 # Fixtures
 
@@ -481,7 +593,7 @@ RULES = {
 }
 
 
-def params_json(content, tflite_name, tanh_lut, requant_check):
+def params_json(content, tflite_name, tanh_lut, requant_check, tanh_lut_tflm=None):
     it = interpreter(content, "ref")
     tensors = []
     for d in sorted(it.get_tensor_details(), key=lambda d: d["index"]):
@@ -514,7 +626,8 @@ def params_json(content, tflite_name, tanh_lut, requant_check):
         "model": tflite_name,
         "note": "Every tensor of the int8 .tflite as LiteRT reads it: scales / zero points (per output channel for "
                 "weights, quantized_dimension = the channel axis), then the op list (tensor indices, -1 = absent). "
-                "tanh.lut[i] = int8 TANH output for input i - 128 (LiteRT BUILTIN_REF, all 256 inputs). layers: per "
+                "tanh.lut[i] = int8 TANH output for input i - 128 (LiteRT BUILTIN_REF, all 256 inputs; lut_tflm: the same "
+                "for TensorFlow Lite Micro's fixed-point tanh). layers: per "
                 "CONV_2D / FULLY_CONNECTED the options from the flatbuffer, the per-channel effective scale "
                 "s_in * s_w[c] / s_out (double) and TFLite's QuantizeMultiplier of it (Q31 multiplier, shift), "
                 "and the requantization rule(s) that reproduced BUILTIN_REF on every recorded scan (README.md).",
@@ -522,7 +635,8 @@ def params_json(content, tflite_name, tanh_lut, requant_check):
         "output": quant(it.get_output_details()[0]),
         "tanh": {"input": {**quant(ti), "tensor": int(tanh["inputs"][0])},
                  "output": {**quant(to), "tensor": int(tanh["outputs"][0])},
-                 "lut": [int(v) for v in tanh_lut]},
+                 "lut": [int(v) for v in tanh_lut],
+                 "lut_tflm": None if tanh_lut_tflm is None else [int(v) for v in tanh_lut_tflm]},
         "layers": layers,
         "tensors": tensors,
         "ops": ops,
@@ -588,7 +702,7 @@ def step_histogram(a, b):
 # ---------------------------------------------------------------------------------------------
 
 
-def process(name, scans, out_dir, log):
+def process(name, scans, out_dir, log, use_tflm=True):
     import tensorflow as tf
     path = os.path.join(HERE, f"{name}.onnx")
     if not os.path.exists(path):
@@ -650,6 +764,39 @@ def process(name, scans, out_dir, log):
     if lut_on_scans:
         raise ReferenceError(f"{name}: the cut-down TANH model disagrees with the full model on {lut_on_scans} outputs")
     requant_check = check_requantization(content, xq)
+    emulated = {}
+    for rule in ("float64_round", "gemmlowp_double_rounding"):
+        out_e, pre_e = emulate(content, xq, rule, lut_ref)
+        emulated[rule] = (out_e, pre_e)
+    emulation = {"fc_float64_round_vs_ref": {
+        "output_mismatches": int(np.count_nonzero(emulated["float64_round"][0] != out_ref)),
+        "pre_tanh_mismatches": int(np.count_nonzero(emulated["float64_round"][1] != pre_ref))}}
+    log(f"{name}: numpy emulation (conv gemmlowp, FC float64 round, TANH table) vs BUILTIN_REF: "
+        f"{emulation['fc_float64_round_vs_ref']['output_mismatches']}/800 outputs differ")
+    tflm = None
+    if use_tflm:
+        out_tflm, pre_tflm, tflm_version = run_tflm(tflite_path, xq, int(tanh_d["inputs"][0]))
+        pre_same = np.all(pre_tflm == pre_ref, axis=1)
+        tflm = {"version": tflm_version,
+                "values_differing": int(np.count_nonzero(out_tflm != out_ref)),
+                "step_histogram": step_histogram(out_tflm, out_ref),
+                "pre_tanh_values_differing": int(np.count_nonzero(pre_tflm != pre_ref)),
+                "pre_tanh_step_histogram": step_histogram(pre_tflm, pre_ref),
+                # equal TANH input, different TANH output: TFLM's fixed-point tanh vs LiteRT's table
+                "outputs_differing_with_equal_pre_tanh": int(np.count_nonzero((out_tflm != out_ref)[pre_same]))}
+        with tempfile.TemporaryDirectory() as tmp:
+            lut_tflm = tanh_lut_from_tflm(content, tmp)
+        tflm["tanh_lut"] = [int(v) for v in lut_tflm]
+        out_e, pre_e = emulated["gemmlowp_double_rounding"]
+        emulation["all_gemmlowp_vs_tflm"] = {"output_mismatches": int(np.count_nonzero(out_e != out_tflm)),
+                                             "pre_tanh_mismatches": int(np.count_nonzero(pre_e != pre_tflm))}
+        log(f"{name}: numpy emulation (conv + FC gemmlowp, TANH table) vs TFLM: "
+            f"{emulation['all_gemmlowp_vs_tflm']['output_mismatches']}/800 outputs differ")
+        tflm["tanh_lut_vs_ref_mismatches"] = int(np.count_nonzero(lut_tflm != lut_ref))
+        tflm["tanh_lut_vs_ref_step_histogram"] = step_histogram(lut_tflm, lut_ref)
+        log(f"{name}: TFLM {tflm_version} vs BUILTIN_REF: {tflm['values_differing']}/800 outputs, "
+            f"{tflm['pre_tanh_values_differing']}/800 pre-TANH values, {tflm['tanh_lut_vs_ref_mismatches']}/256 TANH "
+            "table entries differ")
 
     report = {
         "onnx": os.path.basename(path), "onnx_sha256": sha256(path), "beams": beams, "decimation": decimation,
@@ -664,19 +811,27 @@ def process(name, scans, out_dir, log):
                  "lut_ref_vs_formula_mismatches": int(np.count_nonzero(lut_ref != lut_formula)),
                  "lut_ref_vs_default_mismatches": int(np.count_nonzero(lut_ref != lut_default))},
         "requantization_vs_ref": requant_check,
+        "emulation": emulation,
         "accuracy_vs_fp32": {"default": physical_errors(out_default, out_qp, fp32, meta, path),
                              "builtin_ref": physical_errors(out_ref, out_qp, fp32, meta, path)},
         "default_vs_ref": {"scans_differing": int(np.count_nonzero(np.any(out_default != out_ref, axis=1))),
                            "values_differing": int(np.count_nonzero(out_default != out_ref)),
                            "step_histogram": step_histogram(out_default, out_ref)},
     }
+    if tflm is not None:
+        report["accuracy_vs_fp32"]["tflm"] = physical_errors(out_tflm, out_qp, fp32, meta, path)
+        report["tflm_vs_ref"] = tflm
 
     if name in FIXTURE_MODELS:
         ref_name = f"{name}_int8_litert_ref.bin"
         write_ref_bin(os.path.join(out_dir, ref_name), tflite_sha, xq, out_ref, pre_ref, in_qp, out_qp, tanh_qp_in)
+        if tflm is not None:
+            write_ref_bin(os.path.join(out_dir, f"{name}_int8_tflm_ref.bin"), tflite_sha, xq, out_tflm, pre_tflm,
+                          in_qp, out_qp, tanh_qp_in)
         params_name = f"{name}_int8_params.json"
         with open(os.path.join(out_dir, params_name), "w") as f:
-            json.dump(params_json(content, tflite_name, lut_ref, requant_check), f, indent=1)
+            json.dump(params_json(content, tflite_name, lut_ref, requant_check,
+                                  None if tflm is None else tflm["tanh_lut"]), f, indent=1)
             f.write("\n")
         qdq_name = f"{name}_int8_qdq.onnx"
         qdq_path = os.path.join(out_dir, qdq_name)
@@ -709,12 +864,17 @@ def print_table(models, log):
     log(f"{'model':<16}{'resolver':<9}{'steer MAE deg':>14}{'steer max deg':>14}{'speed MAE m/s':>14}"
         f"{'speed max m/s':>14}   default!=ref (values, steps)")
     for name, r in models.items():
-        for res in ("default", "builtin_ref"):
+        for res in ("default", "builtin_ref", "tflm"):
+            if res not in r["accuracy_vs_fp32"]:
+                continue
             a = r["accuracy_vs_fp32"][res]
             extra = ""
             if res == "default":
                 dv = r["default_vs_ref"]
                 extra = f"   {dv['values_differing']}/800 {dv['step_histogram']}"
+            if res == "tflm":
+                dv = r["tflm_vs_ref"]
+                extra = f"   tflm!=ref {dv['values_differing']}/800 {dv['step_histogram']}"
             log(f"{name:<16}{res:<9}{a['steering_mae_deg']:>14.4f}{a['steering_max_deg']:>14.4f}"
                 f"{a['speed_mae_m_s']:>14.4f}{a['speed_max_m_s']:>14.4f}{extra}")
     for name, r in models.items():
@@ -745,7 +905,7 @@ def read_ref_bin(path):
             "output": (s_out, z_out), "pre": (s_pre, z_pre), "tflite_sha256": data[52:84].hex()}, rows
 
 
-def verify(out_dir, names, log):
+def verify(out_dir, names, log, with_tflm=True):
     """Re-checks the committed files without converting anything: each models/<name>.onnx is the one the
     report was made from (a retrained model makes the fixtures stale), the sha256 in each
     `_litert_ref.bin` header matches its .tflite, the stored inputs are the recorded scans quantized by
@@ -795,6 +955,19 @@ def verify(out_dir, names, log):
         if not problems:
             log(f"ok   {ref_path}: {head['n']} rows reproduce (sha256, inputs, outputs, pre-TANH)")
         failures += len(problems)
+        tflm_path = os.path.join(out_dir, f"{name}_int8_tflm_ref.bin")
+        if with_tflm:
+            if not os.path.exists(tflm_path):
+                raise ReferenceError(f"{tflm_path}: missing; run models/tflite_int8.py --models {name} (or --verify --no-tflm)")
+            t_head, t_rows = read_ref_bin(tflm_path)
+            pre_tensor = int(find_op(interpreter(content, "ref"), "TANH")["inputs"][0])
+            t_out, t_pre, _ = run_tflm(tflite_path, np.ascontiguousarray(xq), pre_tensor)
+            o = t_head["in_len"]
+            ok = (t_head["tflite_sha256"] == sha256_bytes(content) and np.array_equal(t_rows[:, :o], rows[:, :o])
+                  and np.array_equal(t_out, t_rows[:, o:o + t_head["out_len"]])
+                  and np.array_equal(t_pre, t_rows[:, o + t_head["out_len"]:]))
+            log(f"{'ok  ' if ok else 'FAIL'} {tflm_path}: TFLM {'reproduces' if ok else 'does not reproduce'} the rows")
+            failures += 0 if ok else 1
     return failures
 
 
@@ -811,13 +984,18 @@ def markdown(report, out_dir):
     lines += ["", "| model | resolver | steering MAE deg | steering max deg | speed MAE m/s | speed max m/s |",
               "|---|---|---|---|---|---|"]
     for name, r in report["models"].items():
-        for res, label in (("default", "default (XNNPACK)"), ("builtin_ref", "BUILTIN_REF")):
+        for res, label in (("default", "LiteRT default (XNNPACK)"), ("builtin_ref", "LiteRT BUILTIN_REF"),
+                           ("tflm", "TFLite Micro")):
+            if res not in r["accuracy_vs_fp32"]:
+                continue
             a = r["accuracy_vs_fp32"][res]
             lines.append(f"| {name} | {label} | {a['steering_mae_deg']:.3f} | {a['steering_max_deg']:.3f} | "
                          f"{a['speed_mae_m_s']:.4f} | {a['speed_max_m_s']:.4f} |")
-    lines += ["", "| model | default != REF (of 800 values) | steps (count) | QDQ ONNX in onnxruntime == REF | "
-              "CONV_2D mismatches double / single rounding | FC mismatches double / single / float64 round |",
-              "|---|---|---|---|---|---|"]
+    lines += ["", "| model | default != REF (of 800 values) | steps (count) | TFLM != REF: outputs (steps) / pre-TANH / "
+              "outputs with equal pre-TANH | QDQ ONNX in onnxruntime == REF | "
+              "CONV_2D mismatches double / single rounding | FC mismatches double / single / float64 round | "
+              "numpy emulation != REF / != TFLM |",
+              "|---|---|---|---|---|---|---|---|"]
     for name, r in report["models"].items():
         d = r["default_vs_ref"]
         steps = ", ".join(f"{k}: {v}" for k, v in d["step_histogram"].items())
@@ -834,7 +1012,13 @@ def markdown(report, out_dir):
         conv_s = f"{conv['gemmlowp_double_rounding']} / {conv['single_rounding']} of {conv['values']}" if conv else "-"
         fc = tot["FULLY_CONNECTED"]
         fc_s = f"{fc['gemmlowp_double_rounding']} / {fc['single_rounding']} / {fc['float64_round']} of {fc['values']}"
-        lines.append(f"| {name} | {d['values_differing']} | {steps} | {qdq} | {conv_s} | {fc_s} |")
+        t = r.get("tflm_vs_ref")
+        tflm_s = (f"{t['values_differing']} ({', '.join(f'{k}: {v}' for k, v in t['step_histogram'].items())}) / "
+                  f"{t['pre_tanh_values_differing']} / {t['outputs_differing_with_equal_pre_tanh']}") if t else "-"
+        e = r.get("emulation", {})
+        emu = (f"{e['fc_float64_round_vs_ref']['output_mismatches']} / "
+               f"{e['all_gemmlowp_vs_tflm']['output_mismatches'] if 'all_gemmlowp_vs_tflm' in e else '-'}") if e else "-"
+        lines.append(f"| {name} | {d['values_differing']} | {steps} | {tflm_s} | {qdq} | {conv_s} | {fc_s} | {emu} |")
     return "\n".join(lines)
 
 
@@ -857,10 +1041,17 @@ def main():
                         help="only re-check the written _litert_ref.bin fixtures against LiteRT (fast, converts nothing)")
     parser.add_argument("--markdown", action="store_true",
                         help="only print the README tables from the written report and files, convert nothing")
+    parser.add_argument("--no-tflm", action="store_true",
+                        help="skip the TensorFlow Lite Micro comparison and _tflm_ref.bin (needs /opt/tflmvenv)")
+    parser.add_argument("--tflm-worker", nargs=4, metavar=("TFLITE", "IN_NPY", "OUT_NPZ", "PRE_TENSOR"),
+                        help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.tflm_worker:
+        tflite_path, src, dst, pre = args.tflm_worker
+        return tflm_worker(tflite_path, src, dst, int(pre))
     if args.verify:
         try:
-            failures = verify(args.out, args.models, lambda m: print(m, flush=True))
+            failures = verify(args.out, args.models, lambda m: print(m, flush=True), with_tflm=not args.no_tflm)
         except ReferenceError as e:
             print(f"error: {e}", file=sys.stderr)
             return 1
@@ -889,7 +1080,7 @@ def main():
             with open(report_path) as f:
                 models = json.load(f).get("models", {})  # keep the other models' entries
         for name in args.models:
-            models[name] = process(name, scans, args.out, log)
+            models[name] = process(name, scans, args.out, log, use_tflm=not args.no_tflm)
         models = {k: models[k] for k in ALL_MODELS if k in models}
     except ReferenceError as e:
         print(f"error: {e}", file=sys.stderr)
