@@ -40,6 +40,29 @@ impl Default for Perturbation {
     }
 }
 
+impl Perturbation {
+    /// Twice as frequent and larger pushes than the default: the car is put into the
+    /// off-centre, wrong-heading states a learned policy drifts into, so the demonstrations hold
+    /// the expert's way back from them.
+    pub fn strong() -> Self {
+        Perturbation {
+            start_probability: 0.04,
+            duration_steps: (3, 8),
+            steer_offset_max_rad: 0.2,
+            speed_scale: (0.75, 1.1),
+        }
+    }
+
+    /// The preset called `name`: `default` or `strong`.
+    pub fn preset(name: &str) -> Option<Self> {
+        match name {
+            "default" => Some(Perturbation::default()),
+            "strong" => Some(Perturbation::strong()),
+            _ => None,
+        }
+    }
+}
+
 /// What to keep per step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Recording {

@@ -63,6 +63,35 @@ impl Default for TrackGenConfig {
     }
 }
 
+impl TrackGenConfig {
+    /// Narrow, twisty tracks like the F1TENTH race maps (austin and moscow are 2.2 m wide with
+    /// corners of about 1 m radius): width 1.9-2.5 m, more control points pulled further in,
+    /// turns down to 1.0 m radius. The default preset alone never shows a policy such corners.
+    pub fn technical() -> Self {
+        TrackGenConfig {
+            width_m: (1.9, 2.5),
+            radius_m: (10.0, 16.0),
+            shape: TrackShape::ControlPoints {
+                count: (9, 14),
+                radius_scale: (0.35, 1.0),
+            },
+            min_turn_radius_m: 1.0,
+            min_gap_m: 1.2,
+            max_attempts: 2000,
+            ..TrackGenConfig::default()
+        }
+    }
+
+    /// The preset called `name`: `default` or `technical`.
+    pub fn preset(name: &str) -> Option<Self> {
+        match name {
+            "default" => Some(TrackGenConfig::default()),
+            "technical" => Some(TrackGenConfig::technical()),
+            _ => None,
+        }
+    }
+}
+
 /// The family of closed curves a track is drawn from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum TrackShape {

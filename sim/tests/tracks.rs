@@ -310,10 +310,12 @@ fn committed_training_tracks_are_reproducible() {
     use tinylidar_sim::trackgen::{generate, write_f1tenth, TrackGenConfig};
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tracks");
     let tmp = std::env::temp_dir().join(format!("tinylidar-sim-trackgen-{}", std::process::id()));
-    // train_00..02 train the models; train_03 is held out for the recorded calibration scans.
-    for seed in 0..4u64 {
+    // train_00..02 (default preset) and train_04..11 (technical preset) train the models;
+    // train_03 is held out for the recorded calibration scans.
+    for seed in 0..12u64 {
         let stem = format!("train_{seed:02}");
-        let t = generate(seed, &TrackGenConfig::default()).unwrap();
+        let cfg = if seed < 4 { TrackGenConfig::default() } else { TrackGenConfig::technical() };
+        let t = generate(seed, &cfg).unwrap();
         write_f1tenth(&t, &tmp.join(&stem), &stem).unwrap();
         for file in ["centerline.csv", "map.yaml"] {
             let name = format!("{stem}_{file}");

@@ -1,18 +1,34 @@
 //! Write generated training tracks in the F1TENTH format, one folder per track.
 //!
-//! `cargo run --release -p tinylidar-sim --bin gen-tracks -- OUT_DIR COUNT [FIRST_SEED]`
-//! writes `OUT_DIR/train_<seed>/train_<seed>_{map.png,map.yaml,centerline.csv}`.
-//! The committed tracks in `sim/tracks/` were made with `sim/tracks 3 0` (see its README).
+//! `cargo run --release -p tinylidar-sim --bin gen-tracks -- OUT_DIR COUNT [FIRST_SEED] [--preset NAME]`
+//! writes `OUT_DIR/train_<seed>/train_<seed>_{map.png,map.yaml,centerline.csv}`. Presets are
+//! `default` and `technical` (narrow and twisty, see `TrackGenConfig::technical`). The committed
+//! tracks in `sim/tracks/` and the commands that made them are listed in its README.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use tinylidar_sim::trackgen::{generate, write_f1tenth, TrackGenConfig};
 
+const USAGE: &str = "usage: gen-tracks OUT_DIR COUNT [FIRST_SEED] [--preset default|technical]";
+
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let mut cfg = TrackGenConfig::default();
+    if let Some(i) = args.iter().position(|a| a == "--preset") {
+        let Some(name) = args.get(i + 1).cloned() else {
+            eprintln!("gen-tracks: --preset needs a value\n{USAGE}");
+            return ExitCode::from(2);
+        };
+        let Some(preset) = TrackGenConfig::preset(&name) else {
+            eprintln!("gen-tracks: unknown preset `{name}` (default, technical)");
+            return ExitCode::from(2);
+        };
+        cfg = preset;
+        args.drain(i..i + 2);
+    }
     if args.len() < 2 || args.len() > 3 {
-        eprintln!("usage: gen-tracks OUT_DIR COUNT [FIRST_SEED]");
+        eprintln!("{USAGE}");
         return ExitCode::from(2);
     }
     let out = PathBuf::from(&args[0]);
@@ -28,7 +44,6 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let cfg = TrackGenConfig::default();
     for seed in first..first + count {
         let stem = format!("train_{seed:02}");
         let track = match generate(seed, &cfg) {

@@ -3,7 +3,7 @@
 //! default 0.01 m noise) plus the expert's own corrective command as AckermannDriveStamped.
 //!
 //! `cargo run --release -p tinylidar-sim --bin record-demos -- --track sim/tracks/train_00
-//!  --laps 2 --seed 0 --out demo.mcap [--episodes 1] [--max-steps N]`
+//!  --laps 2 --seed 0 --out demo.mcap [--episodes 1] [--max-steps N] [--perturbation default|strong]`
 //!
 //! Episode `k` uses seed `SEED + k` (start pose, scan noise, perturbations). `--max-steps`
 //! stops writing after N steps in total (for small scan sets). Refuses the evaluation tracks
@@ -22,7 +22,7 @@ use tinylidar_sim::track::Track;
 /// Names of the evaluation tracks, never recorded on.
 const EVALUATION_TRACKS: [&str; 3] = ["gym", "austin", "moscow"];
 
-const USAGE: &str = "usage: record-demos --track DIR --laps N --seed S --out FILE.mcap [--episodes K] [--max-steps N]";
+const USAGE: &str = "usage: record-demos --track DIR --laps N --seed S --out FILE.mcap [--episodes K] [--max-steps N] [--perturbation default|strong]";
 
 struct Args {
     track: PathBuf,
@@ -31,6 +31,7 @@ struct Args {
     out: PathBuf,
     episodes: u64,
     max_steps: Option<usize>,
+    perturbation: Perturbation,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -40,6 +41,7 @@ fn parse_args() -> Result<Args, String> {
     let mut out = None;
     let mut episodes = 1;
     let mut max_steps = None;
+    let mut perturbation = Perturbation::default();
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
@@ -54,6 +56,11 @@ fn parse_args() -> Result<Args, String> {
             "--seed" => seed = Some(number(value()?)?),
             "--episodes" => episodes = number(value()?)?,
             "--max-steps" => max_steps = Some(number(value()?)? as usize),
+            "--perturbation" => {
+                let name = value()?;
+                perturbation = Perturbation::preset(&name)
+                    .ok_or_else(|| format!("unknown perturbation `{name}` (default, strong)"))?;
+            }
             other => return Err(format!("unknown argument `{other}`")),
         }
     }
@@ -66,6 +73,7 @@ fn parse_args() -> Result<Args, String> {
                 out,
                 episodes,
                 max_steps,
+                perturbation,
             })
         }
         _ => Err("--track, --laps (>= 1), --seed and --out are required; --episodes >= 1".into()),
@@ -101,7 +109,7 @@ fn run(args: &Args) -> Result<(), String> {
         let ep_cfg = EpisodeConfig {
             seed: args.seed + k,
             laps: args.laps,
-            perturbation: Some(Perturbation::default()),
+            perturbation: Some(args.perturbation),
             recording: Recording::StatesAndScans,
             ..EpisodeConfig::default()
         };

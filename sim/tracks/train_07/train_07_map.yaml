@@ -1,0 +1,6 @@
+image: train_07_map.png
+resolution: 0.05
+origin: [-10.75, -9.600000000000001, 0.0]
+negate: 0
+occupied_thresh: 0.45
+free_thresh: 0.196
