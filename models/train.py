@@ -42,7 +42,9 @@ sys.path.insert(0, HERE)
 import make_models  # noqa: E402
 
 DATA_DIR = os.path.join(HERE, "data")
-TRAINING_FILES = ["demo_train_00.mcap", "demo_train_01.mcap", "demo_train_02.mcap"]
+# train_00..02: the default generated tracks; train_04..11: the "technical" preset (narrow, tight
+# corners like the F1TENTH race maps) with strong recovery perturbations. train_03 is held out.
+TRAINING_FILES = [f"demo_train_{i:02}.mcap" for i in (0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11)]
 SCAN_TOPIC, DRIVE_TOPIC = "/scan", "/drive"
 
 SEED = 20261212
