@@ -2,8 +2,12 @@
 //! compiler library into OUT_DIR, so the workspace tests and benches build and run the generated
 //! Rust itself (not a copy of it).
 //!
+//! Every model is compiled twice: fp32 (`<name>`) and int8 (`<name>_int8`, calibrated on the
+//! bundled recorded scans `models/data/recorded_scans.mcap` with the default method choice, as the
+//! CLI does without `--scans`).
+//!
 //! It writes `models.rs`, which `src/lib.rs` includes: one `#[path]` module per model (so each
-//! generated file keeps its own `//!` header and inner attributes) and a table of them.
+//! generated file keeps its own `//!` header and inner attributes) and tables of them.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -23,7 +27,14 @@ fn main() {
     println!("cargo::rerun-if-changed=models");
     println!("cargo::rerun-if-changed=tests/data/models/tiny_cnn.onnx");
 
+    let scans_path = root.join("models/data/recorded_scans.mcap");
+    println!("cargo::rerun-if-changed={}", scans_path.display());
+    let recording = tinylidar_scans::open(&scans_path)
+        .and_then(|bag| bag.read_scans(None, |_, _| {}))
+        .unwrap_or_else(|e| panic!("bundled recorded scans {}: {e}", scans_path.display()));
+
     let mut table = String::new();
+    let mut int8_table = String::new();
     let mut modules = String::new();
     for model in &models {
         println!("cargo::rerun-if-changed={}", model.display());
@@ -36,9 +47,27 @@ fn main() {
         emit::write_module(&compiled.module, &file).expect("OUT_DIR is writable");
         writeln!(modules, "#[path = {:?}]\npub mod {name};", file.display().to_string()).unwrap();
         write_entry(&mut table, &name, model);
+
+        let inputs = tinylidar_compile::check::model_inputs(&recording, &compiled.plan.graph.metadata)
+            .unwrap_or_else(|e| panic!("{}: preprocessing the recorded scans: {e}", model.display()));
+        let int8 = tinylidar_compile::compile_int8(
+            &compiled.plan.graph,
+            &inputs,
+            tinylidar_compile::quantize::Choice::Best,
+            "bundled recorded scans",
+            &codegen::Options::default(),
+            &mut |_, _| {},
+        )
+        .unwrap_or_else(|e| panic!("tinylidar-compile int8 failed on {}: {e}", model.display()));
+        let int8_name = format!("{name}_int8");
+        let file = out.join(format!("{int8_name}.rs"));
+        emit::write_module(&int8.module, &file).expect("OUT_DIR is writable");
+        writeln!(modules, "#[path = {:?}]\npub mod {int8_name};", file.display().to_string()).unwrap();
+        write_int8_entry(&mut int8_table, &name, &int8_name, model);
     }
     let source = format!(
-        "{modules}\n/// Every compiled model, in file-name order.\npub const MODELS: &[CompiledModel] = &[\n{table}];\n"
+        "{modules}\n/// Every compiled model, in file-name order.\npub const MODELS: &[CompiledModel] = &[\n{table}];\n\
+         \n/// The int8 module of every model, in file-name order.\npub const INT8_MODELS: &[CompiledInt8Model] = &[\n{int8_table}];\n"
     );
     std::fs::write(out.join("models.rs"), source).expect("OUT_DIR is writable");
 }
@@ -49,8 +78,39 @@ fn write_entry(table: &mut String, name: &str, model: &Path) {
         "    CompiledModel {{ name: {name:?}, onnx: {onnx:?}, input_len: {name}::INPUT_LEN, output_len: {name}::OUTPUT_LEN, predict: |scan, out| {{ \
          let scan: &[f32; {name}::INPUT_LEN] = scan.try_into().expect(\"scan length is INPUT_LEN\"); \
          let mut scratch = Box::new({name}::Scratch::new()); \
-         out.copy_from_slice(&{name}::predict(scan, &mut scratch)); }} }},",
+         out.copy_from_slice(&{name}::predict(scan, &mut scratch)); }}, \
+         time: |scans, rounds| {{ \
+         let scans: Vec<&[f32; {name}::INPUT_LEN]> = scans.iter().map(|s| s.as_slice().try_into().expect(\"scan length is INPUT_LEN\")).collect(); \
+         let mut scratch = Box::new({name}::Scratch::new()); \
+         let start = std::time::Instant::now(); \
+         for _ in 0..rounds {{ for scan in &scans {{ std::hint::black_box({name}::predict(std::hint::black_box(scan), &mut scratch)); }} }} \
+         start.elapsed() }} }},",
         onnx = model.display().to_string(),
+    )
+    .unwrap();
+}
+
+fn write_int8_entry(table: &mut String, name: &str, int8_name: &str, model: &Path) {
+    writeln!(
+        table,
+        "    CompiledInt8Model {{ name: {name:?}, onnx: {onnx:?}, input_len: {m}::INPUT_LEN, output_len: {m}::OUTPUT_LEN, arena_bytes: {m}::ARENA_BYTES, \
+         predict: |scan, out| {{ \
+         let scan: &[f32; {m}::INPUT_LEN] = scan.try_into().expect(\"scan length is INPUT_LEN\"); \
+         let mut scratch = Box::new({m}::Scratch::new()); \
+         out.copy_from_slice(&{m}::predict(scan, &mut scratch)); }}, \
+         predict_quantized: |scan, out| {{ \
+         let scan: &[i8; {m}::INPUT_LEN] = scan.try_into().expect(\"scan length is INPUT_LEN\"); \
+         let mut scratch = Box::new({m}::Scratch::new()); \
+         out.copy_from_slice(&{m}::predict_quantized(scan, &mut scratch)); }}, \
+         quantize_input: {m}::quantize_input, \
+         time: |scans, rounds| {{ \
+         let scans: Vec<&[f32; {m}::INPUT_LEN]> = scans.iter().map(|s| s.as_slice().try_into().expect(\"scan length is INPUT_LEN\")).collect(); \
+         let mut scratch = Box::new({m}::Scratch::new()); \
+         let start = std::time::Instant::now(); \
+         for _ in 0..rounds {{ for scan in &scans {{ std::hint::black_box({m}::predict(std::hint::black_box(scan), &mut scratch)); }} }} \
+         start.elapsed() }} }},",
+        onnx = model.display().to_string(),
+        m = int8_name,
     )
     .unwrap();
 }

@@ -33,3 +33,32 @@ fn bundled_models_with_summarised_weights() {
         settings().bind(|| insta::assert_snapshot!(model, text));
     }
 }
+
+/// The int8 module, calibrated on the bundled recorded scans with the default method choice (as
+/// build.rs and the CLI do).
+fn generated_int8(relative: &str, weights: WeightText) -> String {
+    use tinylidar_compile::quantize::Choice;
+    let path = common::repo_path(relative);
+    let graph = tinylidar_compile::import::import_path(&path).expect("imports");
+    let scans = common::scans_for_model(&path);
+    tinylidar_compile::compile_int8(&graph, &scans, Choice::Best, "bundled recorded scans", &Options { weights }, &mut |_, _| {})
+        .expect("compiles to int8")
+        .module
+        .text
+}
+
+#[test]
+fn tiny_model_int8_full_text() {
+    let text = generated_int8("tests/data/models/tiny_cnn.onnx", WeightText::Full);
+    settings().bind(|| insta::assert_snapshot!("tiny_cnn_int8", text));
+}
+
+#[test]
+fn bundled_models_int8_with_summarised_weights() {
+    for model in ["tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_l", "mlp256_m", "mlp256_s"] {
+        let text = generated_int8(&format!("models/{model}.onnx"), WeightText::Summarised);
+        assert!(text.contains("elided_weights!"), "{model}: weights are summarised");
+        assert!(!text.contains("f32; ROW") && text.contains("dot_i8"), "{model}: integer layers");
+        settings().bind(|| insta::assert_snapshot!(format!("{model}_int8"), text));
+    }
+}

@@ -135,7 +135,7 @@ pub fn import_bytes(bytes: &[u8], file_name: &str, path: &Path) -> Result<Graph,
 /// Runs a tract call, turning both its errors and any panic inside it into a message: malformed
 /// files must never crash the compiler. The panic message is kept quiet on this thread only (a
 /// hook installed once; other threads' panics still print as usual).
-fn guard<T>(call: impl FnOnce() -> TractResult<T>) -> Result<T, String> {
+pub(crate) fn guard<T>(call: impl FnOnce() -> TractResult<T>) -> Result<T, String> {
     thread_local! {
         static INSIDE_GUARD: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
     }

@@ -298,39 +298,45 @@ impl Graph {
 }
 
 /// Reference fp32 evaluation of the IR, in the obvious loop order. Used to cross-check the importer
-/// against tract and, later, as the float side of quantization.
+/// against tract and as the float side of quantization.
 pub fn evaluate(graph: &Graph, input: &[f32]) -> Vec<f32> {
     let mut x = input.to_vec();
     for node in &graph.nodes {
-        x = match &node.op {
-            Op::Conv1d(conv) => {
-                let out_len = conv.out_len();
-                let mut y = vec![0.0; out_len * conv.out_channels];
-                for t in 0..out_len {
-                    for oc in 0..conv.out_channels {
-                        let mut acc = conv.bias[oc];
-                        for k in 0..conv.kernel {
-                            let pos = t * conv.stride + k * conv.dilation;
-                            for ic in 0..conv.in_channels {
-                                acc += x[pos * conv.in_channels + ic] * conv.weight[(oc * conv.kernel + k) * conv.in_channels + ic];
-                            }
-                        }
-                        y[t * conv.out_channels + oc] = conv.activation.apply(acc);
-                    }
-                }
-                y
-            }
-            Op::Flatten { .. } => x,
-            Op::Dense(dense) => (0..dense.out_features)
-                .map(|o| {
-                    let row = &dense.weight[o * dense.in_features..(o + 1) * dense.in_features];
-                    let acc = row.iter().zip(&x).fold(dense.bias[o], |acc, (w, v)| acc + w * v);
-                    dense.activation.apply(acc)
-                })
-                .collect(),
-        };
+        x = preactivation(&node.op, &x);
+        let activation = node.op.activation();
+        x.iter_mut().for_each(|v| *v = activation.apply(*v));
     }
     x
+}
+
+/// One layer's output before its fused activation (what calibration needs for a final tanh).
+pub fn preactivation(op: &Op, x: &[f32]) -> Vec<f32> {
+    match op {
+        Op::Conv1d(conv) => {
+            let out_len = conv.out_len();
+            let mut y = vec![0.0; out_len * conv.out_channels];
+            for t in 0..out_len {
+                for oc in 0..conv.out_channels {
+                    let mut acc = conv.bias[oc];
+                    for k in 0..conv.kernel {
+                        let pos = t * conv.stride + k * conv.dilation;
+                        for ic in 0..conv.in_channels {
+                            acc += x[pos * conv.in_channels + ic] * conv.weight[(oc * conv.kernel + k) * conv.in_channels + ic];
+                        }
+                    }
+                    y[t * conv.out_channels + oc] = acc;
+                }
+            }
+            y
+        }
+        Op::Flatten { .. } => x.to_vec(),
+        Op::Dense(dense) => (0..dense.out_features)
+            .map(|o| {
+                let row = &dense.weight[o * dense.in_features..(o + 1) * dense.in_features];
+                row.iter().zip(x).fold(dense.bias[o], |acc, (w, v)| acc + w * v)
+            })
+            .collect(),
+    }
 }
 
 #[cfg(test)]

@@ -5,15 +5,18 @@
 //! ```text
 //! import   ONNX file --(tract: load, type, declutter)--> ir::Graph
 //! ir       ir::Graph: a chain of Conv1d / Flatten / Dense layers, channels-last, fused activations
-//! plan     ir::Graph --> plan::Plan (ping-pong scratch buffers, sizes fixed at compile time)
+//! plan     ir::Graph --> plan::Plan (fp32: ping-pong scratch buffers, sizes fixed at compile time)
+//! quantize ir::Graph + recorded scans --(calibrate)--> quantize::QGraph (TFLite int8 scheme)
+//! arena    quantize::QGraph --> arena::ArenaPlan (int8: one arena, offsets fixed at compile time)
 //! report   plan::Plan --> report::Report (per-layer params, MACs, RAM, flash)
-//! codegen  plan::Plan + Report --> codegen::Module (quote -> syn::File -> prettyplease)
+//! codegen  plan::Plan + Report, or arena::ArenaPlan --> codegen::Module (quote -> prettyplease)
 //! emit     codegen::Module --> files on disk
 //! check    the ONNX file in tract vs our IR on recorded scans
 //! ```
 //!
 //! A stage only reads what the previous one handed it; tract types never leave `import`.
 
+pub mod arena;
 pub mod check;
 pub mod codegen;
 pub mod emit;
@@ -21,6 +24,8 @@ pub mod import;
 pub mod ir;
 pub mod metadata;
 pub mod plan;
+pub mod qdq;
+pub mod quantize;
 pub mod report;
 
 use std::path::Path;
@@ -46,6 +51,40 @@ pub enum CompileError {
 pub fn compile_path(path: &Path, options: &codegen::Options) -> Result<Compiled, CompileError> {
     let graph = import::import_path(path)?;
     Ok(compile_graph(graph, options)?)
+}
+
+/// Everything the compiler produces for one model in int8.
+#[derive(Debug, Clone)]
+pub struct CompiledInt8 {
+    pub plan: arena::ArenaPlan,
+    /// The calibration methods tried, the chosen one first.
+    pub candidates: Vec<quantize::Candidate>,
+    pub module: codegen::Module,
+}
+
+/// Errors of the int8 pipeline after import.
+#[derive(Debug, thiserror::Error)]
+pub enum Int8CompileError {
+    #[error(transparent)]
+    Int8(#[from] quantize::Int8Error),
+    #[error(transparent)]
+    Codegen(#[from] codegen::CodegenError),
+}
+
+/// Runs calibrate -> quantize -> arena plan -> int8 codegen on an imported graph. `scans` are
+/// model inputs (see [`check::model_inputs`]); `source` says where they came from.
+pub fn compile_int8(
+    graph: &ir::Graph,
+    scans: &[Vec<f32>],
+    choice: quantize::Choice,
+    source: &str,
+    options: &codegen::Options,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<CompiledInt8, Int8CompileError> {
+    let quantized = quantize::calibrate_and_quantize(graph, scans, choice, source, progress)?;
+    let plan = arena::plan(quantized.graph);
+    let module = codegen::int8::generate(&plan, options)?;
+    Ok(CompiledInt8 { plan, candidates: quantized.candidates, module })
 }
 
 /// Runs plan -> report -> codegen on an imported graph.

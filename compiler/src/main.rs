@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use tinylidar_compile::check::{model_inputs, Agreement, TractReference};
-use tinylidar_compile::{codegen, emit, ir, metadata};
+use tinylidar_compile::{codegen, emit, ir, metadata, quantize, report};
 
 /// The project's standard recorded scans (400 Hokuyo UST-10LX scans recorded in the simulator on a
 /// held-out track, see models/data/README.md), used when no --scans is given.
@@ -63,8 +63,30 @@ struct CompileArgs {
     #[arg(long, value_name = "KEY=VALUE")]
     meta: Vec<String>,
     /// Skip the cross-check against tract.
-    #[arg(long, conflicts_with = "scans")]
+    #[arg(long)]
     no_check: bool,
+    /// Arithmetic of the generated module: int8 (TFLite int8 scheme, calibrated on the scans) or
+    /// fp32 (the model's own float maths).
+    #[arg(long, value_enum, default_value_t = Precision::Int8)]
+    precision: Precision,
+    /// int8 calibration: `best` (try min/max and percentile, keep the more accurate on the scans),
+    /// `minmax`, `percentile` (99.99) or `percentile:P`.
+    #[arg(long, default_value = "best", value_parser = parse_choice)]
+    calibration: quantize::Choice,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Precision {
+    Int8,
+    Fp32,
+}
+
+fn parse_choice(text: &str) -> Result<quantize::Choice, String> {
+    if text == "best" {
+        Ok(quantize::Choice::Best)
+    } else {
+        text.parse().map(quantize::Choice::Fixed)
+    }
 }
 
 fn main() -> ExitCode {
@@ -92,12 +114,21 @@ fn compile(args: CompileArgs) -> Result<()> {
     }
     let compiled = tinylidar_compile::compile_graph(graph, &codegen::Options::default())?;
     println!("{}", compiled.report);
-    if !args.no_check {
-        let (label, inputs) = match &args.scans {
-            Some(path) => (format!("{} scans of {}", "recorded", path.display()), recorded_inputs(path, args.topic.as_deref(), &compiled.plan.graph)?),
-            None => ("bundled recorded scans".to_string(), recorded_inputs(Path::new(BUNDLED_SCANS), None, &compiled.plan.graph).context("the bundled scans (models/data/recorded_scans.mcap in the source tree) are missing; pass --scans <recording> or --no-check")?),
-        };
-        cross_check(&model, &compiled.plan.graph, &label, &inputs)?;
+    let needs_scans = !args.no_check || args.precision == Precision::Int8;
+    let scans = if needs_scans {
+        Some(match &args.scans {
+            Some(path) => (format!("recorded scans of {}", path.display()), recorded_inputs(path, args.topic.as_deref(), &compiled.plan.graph)?),
+            None => (
+                "bundled recorded scans".to_string(),
+                recorded_inputs(Path::new(BUNDLED_SCANS), None, &compiled.plan.graph)
+                    .context("the bundled scans (models/data/recorded_scans.mcap in the source tree) are missing; pass --scans <recording>")?,
+            ),
+        })
+    } else {
+        None
+    };
+    if let (false, Some((label, inputs))) = (args.no_check, &scans) {
+        cross_check(&model, &compiled.plan.graph, label, inputs)?;
     }
     if let Some(path) = &args.report_json {
         let json = compiled.report.to_json();
@@ -108,8 +139,25 @@ fn compile(args: CompileArgs) -> Result<()> {
         }
     }
     let out = args.out.unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(&model))));
-    emit::write_module(&compiled.module, &out)?;
-    println!("wrote {} ({} KiB)", out.display(), compiled.module.text.len() / 1024);
+    let module = match (args.precision, &scans) {
+        (Precision::Int8, Some((label, inputs))) => {
+            if args.scans.is_none() {
+                println!("note: calibrating on the bundled recorded scans (pass --scans <recording> to calibrate on your own)");
+            }
+            let progress = bar(0, "calibrating");
+            let int8 = tinylidar_compile::compile_int8(&compiled.plan.graph, inputs, args.calibration, label, &codegen::Options::default(), &mut |done, total| {
+                progress.set_length(total as u64);
+                progress.set_position(done as u64);
+            })
+            .with_context(|| format!("int8 compilation of {}", model.display()))?;
+            progress.finish_and_clear();
+            println!("{}", report::int8_summary(&int8.plan, &int8.candidates));
+            int8.module
+        }
+        _ => compiled.module,
+    };
+    emit::write_module(&module, &out)?;
+    println!("wrote {} ({} KiB)", out.display(), module.text.len() / 1024);
     Ok(())
 }
 

@@ -170,3 +170,55 @@ mod tests {
         assert_eq!(thousands(1546960), "1,546,960");
     }
 }
+
+/// The int8 part of the report: calibration choice, memory, per-layer quantization.
+pub fn int8_summary(plan: &crate::arena::ArenaPlan, candidates: &[crate::quantize::Candidate]) -> String {
+    use std::fmt::Write as _;
+    let graph = &plan.graph;
+    let mut out = String::new();
+    let _ = writeln!(out, "int8 (TFLite scheme): calibrated with {} on {} {}", graph.calibration.method.name(), graph.calibration.scans, graph.calibration.source);
+    if candidates.len() > 1 {
+        for (i, c) in candidates.iter().enumerate() {
+            let _ = writeln!(
+                out,
+                "  {} {:<18} int8 vs float on the calibration scans: mean |diff| {:.2e}, max {:.2e} (model output units)",
+                if i == 0 { "chosen: " } else { "        " },
+                c.method.name(),
+                c.mean_abs_error,
+                c.max_abs_error
+            );
+        }
+    }
+    let _ = writeln!(
+        out,
+        "  input: scale {:e}, zero point {}; output: scale {:e}, zero point {}, then {}",
+        graph.input.scale,
+        graph.input.zero_point,
+        graph.output_params().scale,
+        graph.output_params().zero_point,
+        graph.output_activation.name()
+    );
+    let _ = writeln!(
+        out,
+        "  RAM: arena {} B (+ a {} B row buffer on the stack); flash: {} B of weights, biases, multipliers and shifts, plus code",
+        plan.arena_bytes,
+        plan.row_buffer_bytes(),
+        graph.weight_bytes()
+    );
+    for step in &plan.steps {
+        let layer = &graph.layers[step.layer];
+        let _ = writeln!(
+            out,
+            "  {:<28} out scale {:.3e} zp {:>4}  arena {:>5}..{:<5} -> {:>5}..{:<5}{}",
+            layer.name,
+            layer.output.scale,
+            layer.output.zero_point,
+            step.reads.offset,
+            step.reads.end(),
+            step.writes.offset,
+            step.writes.end(),
+            if step.in_place { " in place" } else { "" }
+        );
+    }
+    out.trim_end().to_string()
+}

@@ -28,7 +28,7 @@ use tinylidar::eval::{evaluate, inspect_models, EvalConfig, EvalError, PolicySpe
 #[derive(Parser, Debug)]
 #[command(name = "tinylidar-eval", version)]
 struct Args {
-    /// Policy: `expert`, `tract:<model.onnx>` or `compiled:<name>` (repeatable; default expert).
+    /// Policy: `expert`, `tract:<model.onnx>`, `compiled:<name>` (fp32) or `int8:<name>` (repeatable; default expert).
     #[arg(long = "policy", short = 'p')]
     policies: Vec<String>,
     /// Track folder, or a track name under --tracks-dir (repeatable; default gym, austin, moscow).

@@ -23,7 +23,7 @@ use tinylidar_sim::lidar::{LidarConfig, UST10LX_BEAMS};
 use tinylidar_sim::sim::{Action, Observation};
 
 use crate::eval::error::EvalError;
-use crate::CompiledModel;
+use crate::{CompiledInt8Model, CompiledModel};
 
 /// Metadata key: beams the network takes (1081, 541 or 271).
 pub const KEY_BEAMS: &str = "tinylidar.scan.beams";
@@ -219,6 +219,21 @@ impl Network for CompiledNetwork {
     }
 }
 
+/// A generated int8 module compiled into this binary (its f32 `predict`: quantize, integer
+/// layers, dequantize + tanh).
+pub struct CompiledInt8Network {
+    model: &'static CompiledInt8Model,
+}
+
+impl Network for CompiledInt8Network {
+    fn infer(&mut self, input: &[f32]) -> Result<Vec<f32>, String> {
+        if input.len() != self.model.input_len {
+            return Err(format!("scan has {} values, {} int8 takes {}", input.len(), self.model.name, self.model.input_len));
+        }
+        Ok(self.model.run(input))
+    }
+}
+
 /// The runtime pipeline for the three model widths (its output length is a const generic).
 enum Pipeline {
     Full(ScanPipeline<UST10LX_BEAMS, 1081, 0>),
@@ -395,6 +410,14 @@ impl ModelPolicy {
         let graph = tinylidar_compile::import::import_path(&path)?;
         let meta = ModelMeta::from_metadata(&path, &graph.source.metadata, model.input_len)?;
         ModelPolicy::new(model.name, meta, Box::new(CompiledNetwork { model }), lidar)
+    }
+
+    /// A generated int8 module compiled into this binary; metadata from its ONNX file.
+    pub fn compiled_int8(model: &'static CompiledInt8Model, lidar: &LidarConfig) -> Result<ModelPolicy, EvalError> {
+        let path = PathBuf::from(model.onnx);
+        let graph = tinylidar_compile::import::import_path(&path)?;
+        let meta = ModelMeta::from_metadata(&path, &graph.source.metadata, model.input_len)?;
+        ModelPolicy::new(&format!("{} int8", model.name), meta, Box::new(CompiledInt8Network { model }), lidar)
     }
 
     /// Preprocesses `ranges` and runs the network: the raw outputs.

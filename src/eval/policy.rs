@@ -1,4 +1,5 @@
-//! Policy specs from the command line (`expert`, `tract:<model.onnx>`, `compiled:<name>`) and
+//! Policy specs from the command line (`expert`, `tract:<model.onnx>`, `compiled:<name>`,
+//! `int8:<name>`) and
 //! the [`Policy`] each one builds for a track.
 
 use std::fmt;
@@ -12,7 +13,7 @@ use tinylidar_sim::track::Track;
 
 use crate::eval::error::EvalError;
 use crate::eval::model::{ModelMeta, ModelPolicy};
-use crate::{models, CompiledModel};
+use crate::{models, CompiledInt8Model, CompiledModel};
 
 /// A policy as named on the command line.
 #[derive(Clone)]
@@ -23,6 +24,8 @@ pub enum PolicySpec {
     Tract(PathBuf),
     /// A generated module compiled into this binary.
     Compiled(&'static CompiledModel),
+    /// A generated int8 module compiled into this binary.
+    Int8(&'static CompiledInt8Model),
 }
 
 impl PartialEq for PolicySpec {
@@ -47,8 +50,8 @@ pub fn compiled_names() -> String {
 }
 
 impl PolicySpec {
-    /// Parses `expert`, `tract:<path>` or `compiled:<name>`. A tract path must exist; a
-    /// compiled name must be one of [`compiled_names`].
+    /// Parses `expert`, `tract:<path>`, `compiled:<name>` or `int8:<name>`. A tract path must
+    /// exist; a compiled name must be one of [`compiled_names`].
     pub fn parse(spec: &str) -> Result<PolicySpec, EvalError> {
         let bad = |reason: String| EvalError::PolicySpec {
             spec: spec.to_string(),
@@ -73,8 +76,15 @@ impl PolicySpec {
                     name: name.to_string(),
                     known: compiled_names(),
                 }),
+            Some(("int8", name)) => CompiledInt8Model::named(name)
+                .map(PolicySpec::Int8)
+                .ok_or_else(|| EvalError::UnknownModel {
+                    spec: spec.to_string(),
+                    name: name.to_string(),
+                    known: compiled_names(),
+                }),
             _ => Err(bad(
-                "expected `expert`, `tract:<model.onnx>` or `compiled:<name>`".to_string(),
+                "expected `expert`, `tract:<model.onnx>`, `compiled:<name>` or `int8:<name>`".to_string(),
             )),
         }
     }
@@ -85,6 +95,7 @@ impl PolicySpec {
             PolicySpec::Expert => "expert".to_string(),
             PolicySpec::Tract(p) => format!("tract:{}", p.display()),
             PolicySpec::Compiled(m) => format!("compiled:{}", m.name),
+            PolicySpec::Int8(m) => format!("int8:{}", m.name),
         }
     }
 
@@ -99,6 +110,7 @@ impl PolicySpec {
             PolicySpec::Expert => return None,
             PolicySpec::Tract(p) => p.clone(),
             PolicySpec::Compiled(m) => PathBuf::from(m.onnx),
+            PolicySpec::Int8(m) => PathBuf::from(m.onnx),
         };
         Some(p.canonicalize().unwrap_or(p))
     }
@@ -119,6 +131,7 @@ impl PolicySpec {
                 m,
                 lidar_of(sim)?,
             )?))),
+            PolicySpec::Int8(m) => Ok(AnyPolicy::Model(Box::new(ModelPolicy::compiled_int8(m, lidar_of(sim)?)?))),
         }
     }
 
@@ -129,6 +142,7 @@ impl PolicySpec {
             PolicySpec::Expert => return Ok(None),
             PolicySpec::Tract(p) => (p.clone(), None),
             PolicySpec::Compiled(m) => (PathBuf::from(m.onnx), Some(m.input_len)),
+            PolicySpec::Int8(m) => (PathBuf::from(m.onnx), Some(m.input_len)),
         };
         let graph = tinylidar_compile::import::import_path(&path)?;
         let input_len = input_len.unwrap_or_else(|| graph.source.input_shape.iter().product());

@@ -83,10 +83,10 @@ pub struct Report {
     pub warnings: Vec<String>,
 }
 
-/// Pairs every `compiled:` cell with every `tract:` cell of the same track and ONNX file.
+/// Pairs every `compiled:` and `int8:` cell with every `tract:` cell of the same track and ONNX file.
 pub fn compare(cells: &[CellResult]) -> Vec<Comparison> {
     let mut out = Vec::new();
-    for c in cells.iter().filter(|c| c.policy.starts_with("compiled:")) {
+    for c in cells.iter().filter(|c| c.policy.starts_with("compiled:") || c.policy.starts_with("int8:")) {
         for t in cells.iter().filter(|t| {
             t.policy.starts_with("tract:")
                 && t.track == c.track

@@ -74,6 +74,50 @@ pub fn f32_vector(values: &[f32], text: WeightText) -> TokenStream {
     quote! { [#(#items),*] }
 }
 
+/// An integer as an unsuffixed literal, the sign a separate token (`-12`).
+pub fn int_literal(value: i64) -> TokenStream {
+    let magnitude = Literal::u64_unsuffixed(value.unsigned_abs());
+    if value < 0 {
+        quote! { -#magnitude }
+    } else {
+        quote! { #magnitude }
+    }
+}
+
+/// sha256 (lower-case hex) of the little-endian bytes of integer `values` of `width` bytes each.
+pub fn int_hash(values: &[i64], width: usize) -> String {
+    let mut hasher = Sha256::new();
+    for value in values {
+        hasher.update(&value.to_le_bytes()[..width]);
+    }
+    hex(&hasher.finalize())
+}
+
+/// The initialiser of an int8 weight array of rows of `row_len` values (`rows == 1`: flat).
+pub fn i8_array(values: &[i8], row_len: usize, text: WeightText) -> TokenStream {
+    let wide: Vec<i64> = values.iter().map(|&v| v as i64).collect();
+    if text == WeightText::Summarised {
+        let summary = format!("{} values, sha256 {}", values.len(), int_hash(&wide, 1));
+        return quote! { elided_weights!(#summary) };
+    }
+    let rows = wide.chunks(row_len.max(1)).map(|row| {
+        let items = row.iter().map(|&v| int_literal(v));
+        quote! { [#(#items),*] }
+    });
+    quote! { [#(#rows),*] }
+}
+
+/// A flat int32 array initialiser (biases, multipliers, shifts).
+pub fn i32_vector(values: &[i32], text: WeightText) -> TokenStream {
+    let wide: Vec<i64> = values.iter().map(|&v| v as i64).collect();
+    if text == WeightText::Summarised {
+        let summary = format!("{} values, sha256 {}", values.len(), int_hash(&wide, 4));
+        return quote! { elided_weights!(#summary) };
+    }
+    let items = wide.iter().map(|&v| int_literal(v));
+    quote! { [#(#items),*] }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -54,7 +54,7 @@ fn emit_relu() -> TokenStream {
     }
 }
 
-fn emit_tanh() -> TokenStream {
+pub(super) fn emit_tanh() -> TokenStream {
     quote! {
         /// Beyond this |x|, tanh(x) rounds to +-1 in f32 (1 - tanh(9) = 3e-8 < half an ulp of 1).
         const TANH_SATURATION: f32 = 9.0;

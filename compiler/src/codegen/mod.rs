@@ -6,6 +6,7 @@
 //! and runs fixed-shape loops whose bounds are named constants.
 
 pub mod helpers;
+pub mod int8;
 mod math;
 
 use proc_macro2::{Ident, Span, TokenStream};
@@ -99,15 +100,15 @@ impl LayerNames {
     }
 }
 
-fn ident(name: &str) -> Ident {
+pub(crate) fn ident(name: &str) -> Ident {
     Ident::new(name, Span::call_site())
 }
 
-fn const_ident(layer: &str, what: &str) -> Ident {
+pub(crate) fn const_ident(layer: &str, what: &str) -> Ident {
     ident(&format!("{}_{}", layer.to_ascii_uppercase(), what))
 }
 
-fn doc_lines(lines: &[String]) -> TokenStream {
+pub(crate) fn doc_lines(lines: &[String]) -> TokenStream {
     let lines = lines.iter().map(|line| {
         let line = if line.is_empty() { String::new() } else { format!(" {line}") };
         quote! { #![doc = #line] }
@@ -203,7 +204,7 @@ fn emit_model_consts(plan: &Plan, report: &Report) -> TokenStream {
 }
 
 /// The scan layout and output maps as constants, so a driver configures itself from the module.
-fn emit_metadata(metadata: &Metadata) -> TokenStream {
+pub(crate) fn emit_metadata(metadata: &Metadata) -> TokenStream {
     let from = |origin: Origin, key: &str| match origin {
         Origin::Model => format!(" From the model's metadata (`{key}`)."),
         Origin::CommandLine => format!(" Set on the command line (`--meta {key}=...`)."),

@@ -1,0 +1,519 @@
+//! int8 code generation: an [`ArenaPlan`] becomes one standalone, integer-only Rust module.
+//!
+//! Inside, every layer is an i8 x i8 -> i32 dot product per output value followed by the gemmlowp
+//! requantization; float appears only at the boundary ([`predict`]'s quantize / dequantize + tanh).
+//! The module also offers `predict_quantized` (int8 in, int8 out) and, for a tanh output, an
+//! FPU-free Q15 lookup table, for MCUs without a floating-point unit.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use super::helpers::{f32_literal, i32_vector, i8_array, int_literal, usize_literal};
+use super::{const_ident, doc_lines, emit_metadata, ident, math, CodegenError, Module, Options};
+use crate::arena::{ArenaPlan, ArenaStep};
+use crate::ir::Activation;
+use crate::quantize::{QKind, QLayer};
+
+/// Entries of the output lookup table: one per int8 code.
+pub const INT8_CODES: usize = 256;
+/// Full scale of a Q15 fixed-point value (1.0 is 32767).
+pub const Q15_ONE: i32 = 32767;
+
+/// Generates the int8 module for `plan`.
+pub fn generate(plan: &ArenaPlan, options: &Options) -> Result<Module, CodegenError> {
+    let names = layer_names(plan);
+    let header = emit_header(plan, &names);
+    let consts = emit_consts(plan);
+    let metadata = emit_metadata(&plan.graph.metadata);
+    let scratch = emit_scratch();
+    let entry = emit_entry_points(plan, &names);
+    let layers = plan.steps.iter().map(|step| emit_layer(&plan.graph.layers[step.layer], step, &names[step.layer], options));
+    let fixed = emit_fixed_point();
+    let tanh = (plan.graph.output_activation == Activation::Tanh).then(math::emit_tanh);
+    let tokens = quote! {
+        #header
+        #consts
+        #metadata
+        #scratch
+        #entry
+        #(#layers)*
+        #fixed
+        #tanh
+    };
+    let file: syn::File = syn::parse2(tokens)?;
+    let text = prettyplease::unparse(&file);
+    Ok(Module { file, text })
+}
+
+/// `conv1`, `conv2`, ..., `dense1`, ...: the same names as the fp32 module (Flatten has none here).
+fn layer_names(plan: &ArenaPlan) -> Vec<String> {
+    let (mut convs, mut denses) = (0, 0);
+    plan.graph
+        .layers
+        .iter()
+        .map(|layer| match layer.kind {
+            QKind::Conv1d { .. } => {
+                convs += 1;
+                format!("conv{convs}")
+            }
+            QKind::Dense { .. } => {
+                denses += 1;
+                format!("dense{denses}")
+            }
+        })
+        .collect()
+}
+
+fn describe(layer: &QLayer) -> String {
+    match layer.kind {
+        QKind::Conv1d { in_len, in_channels, out_channels, kernel, stride, dilation } => format!(
+            "Conv1d {in_len}x{in_channels} -> {}x{out_channels}, k{kernel} s{stride} d{dilation}",
+            layer.kind.out_len()
+        ),
+        QKind::Dense { in_features, out_features } => format!("Dense {in_features} -> {out_features}"),
+    }
+}
+
+fn emit_header(plan: &ArenaPlan, names: &[String]) -> TokenStream {
+    let graph = &plan.graph;
+    let source = &graph.source;
+    let calibration = &graph.calibration;
+    let output = graph.output_params();
+    let mut lines = vec![
+        format!("{} compiled to int8 by tinylidar-compile {}: do not edit by hand.", source.file_name, env!("CARGO_PKG_VERSION")),
+        String::new(),
+        format!("- Source model: `{}`, sha256 `{}`", source.file_name, source.sha256),
+        format!(
+            "- Input `{}`: {} values, quantized `q = clamp(round(x / {:e}) + {}, -128, 127)` (round half away from zero); output `{}`: {} values",
+            source.input_name,
+            graph.input_len(),
+            graph.input.scale,
+            graph.input.zero_point,
+            source.output_name,
+            graph.output_len()
+        ),
+        format!("- Parameters: {}; multiply-accumulates per inference: {}", graph.params, graph.macs),
+        format!(
+            "- RAM: {} B arena (the caller's [`Scratch`]) + a {} B row buffer on the stack; input {} B (f32) or {} B (int8)",
+            plan.arena_bytes,
+            plan.row_buffer_bytes(),
+            4 * graph.input_len(),
+            graph.input_len()
+        ),
+        format!(
+            "- Flash: {} B of weights (int8), biases (int32) and requantization multipliers and shifts (int32) in `static` arrays, plus code",
+            graph.weight_bytes()
+        ),
+        format!(
+            "- Calibration: {} over {} scans ({}); the output is int8 at scale {:e}, zero point {}, then {} in f32",
+            calibration.method.name(),
+            calibration.scans,
+            calibration.source,
+            output.scale,
+            output.zero_point,
+            graph.output_activation.name()
+        ),
+        String::new(),
+        "Scheme: TensorFlow Lite int8. Weights symmetric per output channel in [-127, 127]; activations".to_string(),
+        "asymmetric per tensor; int32 bias at scale s_in * s_w[c] with the input zero point folded in, so".to_string(),
+        "`acc = bias[c] + sum(x * w)` over raw int8 values. Requantization, gemmlowp's rounding:".to_string(),
+        "`y = clamp(zero_point + rounding_divide_by_pot(saturating_rounding_doubling_high_mul(acc << max(shift, 0),".to_string(),
+        "multiplier[c]), max(-shift, 0)))`, where the high multiply rounds to nearest with ties toward +infinity".to_string(),
+        "(`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the".to_string(),
+        "division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.".to_string(),
+        String::new(),
+        "Layers (offsets into the arena):".to_string(),
+        String::new(),
+        "| layer | op | output scale | zero point | reads | writes | in place |".to_string(),
+        "|---|---|---|---|---|---|---|".to_string(),
+    ];
+    for (step, name) in plan.steps.iter().zip(names) {
+        let layer = &graph.layers[step.layer];
+        lines.push(format!(
+            "| {name} | {}, {} | {:e} | {} | {}..{} | {}..{} | {} |",
+            describe(layer),
+            layer.activation.name(),
+            layer.output.scale,
+            layer.output.zero_point,
+            step.reads.offset,
+            step.reads.end(),
+            step.writes.offset,
+            step.writes.end(),
+            if step.in_place { "yes" } else { "no" }
+        ));
+    }
+    lines.extend([
+        String::new(),
+        "Uses `core` only: no heap, no std, no unsafe; integer-only between the input quantization and the".to_string(),
+        "output dequantization.".to_string(),
+    ]);
+    let docs = doc_lines(&lines);
+    quote! {
+        #docs
+        #![forbid(unsafe_code)]
+        #![allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::approx_constant)]
+    }
+}
+
+fn emit_consts(plan: &ArenaPlan) -> TokenStream {
+    let graph = &plan.graph;
+    let source = &graph.source;
+    let (file, sha) = (&source.file_name, &source.sha256);
+    let channels = match graph.input_shape {
+        crate::ir::Shape::Sequence { channels, .. } => channels,
+        crate::ir::Shape::Vector { .. } => 1,
+    };
+    let input_len = usize_literal(graph.input_len() / channels.max(1));
+    let input_channels = usize_literal(channels);
+    let output_len = usize_literal(graph.output_len());
+    let params = usize_literal(graph.params);
+    let macs = usize_literal(graph.macs);
+    let weight_bytes = usize_literal(graph.weight_bytes());
+    let arena = usize_literal(plan.arena_bytes);
+    let input_at = usize_literal(plan.input.offset);
+    let output_at = usize_literal(plan.output().offset);
+    let input_scale = f32_literal(graph.input.scale);
+    let input_zero = int_literal(graph.input.zero_point as i64);
+    let output = graph.output_params();
+    let output_scale = f32_literal(output.scale);
+    let output_zero = int_literal(output.zero_point as i64);
+    let lut = (graph.output_activation == Activation::Tanh).then(|| {
+        let table: Vec<i64> = (0..INT8_CODES)
+            .map(|i| {
+                let q = (i as i32 - 128) as i8;
+                ((output.dequantize(q) as f64).tanh() * Q15_ONE as f64).round() as i64
+            })
+            .collect();
+        let items = table.iter().map(|&v| int_literal(v));
+        let codes = usize_literal(INT8_CODES);
+        let one = int_literal(Q15_ONE as i64);
+        quote! {
+            /// Q15 value of 1.0 in [`output_q15`].
+            pub const Q15_ONE: i32 = #one;
+            /// tanh of every int8 output code in Q15 (`TANH_Q15[q + 128] = round(32767 tanh(dequantized q))`):
+            /// the FPU-free output stage.
+            static TANH_Q15: [i16; #codes] = [#(#items),*];
+        }
+    });
+    quote! {
+        /// File name of the ONNX model this module was compiled from.
+        pub const SOURCE_MODEL: &str = #file;
+        /// sha256 of the ONNX model's bytes.
+        pub const SOURCE_SHA256: &str = #sha;
+        /// Scan positions the model takes.
+        pub const INPUT_LEN: usize = #input_len;
+        /// Values per scan position (1 for a plain range scan).
+        pub const INPUT_CHANNELS: usize = #input_channels;
+        /// Values [`predict`] returns.
+        pub const OUTPUT_LEN: usize = #output_len;
+        /// Trainable parameters of the float model.
+        pub const PARAMS: usize = #params;
+        /// Multiply-accumulates per inference.
+        pub const MACS: usize = #macs;
+        /// Bytes of int8 weights, int32 biases, multipliers and shifts in flash.
+        pub const WEIGHT_BYTES: usize = #weight_bytes;
+        /// Bytes of the activation arena, the only RAM the model needs besides its input and output.
+        pub const ARENA_BYTES: usize = #arena;
+        /// Bytes of [`Scratch`] (the arena).
+        pub const SCRATCH_BYTES: usize = core::mem::size_of::<Scratch>();
+        /// The input quantization: `q = round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT`.
+        pub const INPUT_QUANT_SCALE: f32 = #input_scale;
+        pub const INPUT_ZERO_POINT: i32 = #input_zero;
+        /// The int8 output's real value is `OUTPUT_QUANT_SCALE * (q - OUTPUT_ZERO_POINT)` (before tanh).
+        pub const OUTPUT_QUANT_SCALE: f32 = #output_scale;
+        pub const OUTPUT_ZERO_POINT: i32 = #output_zero;
+        /// Where the quantized input and the int8 outputs live in the arena.
+        const INPUT_AT: usize = #input_at;
+        const OUTPUT_AT: usize = #output_at;
+        const _: () = assert!(INPUT_AT + INPUT_LEN * INPUT_CHANNELS <= ARENA_BYTES);
+        const _: () = assert!(OUTPUT_AT + OUTPUT_LEN <= ARENA_BYTES);
+        /// Limits of an int8 value, as i32 for clamping.
+        const INT8_MIN: i32 = i8::MIN as i32;
+        const INT8_MAX: i32 = i8::MAX as i32;
+        #lut
+    }
+}
+
+fn emit_scratch() -> TokenStream {
+    quote! {
+        /// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
+        /// fixed at compile time (see the layer table above).
+        pub struct Scratch {
+            arena: [i8; ARENA_BYTES],
+        }
+
+        impl Scratch {
+            /// Zeroed scratch; `const` so it can live in a `static`.
+            pub const fn new() -> Self {
+                Scratch { arena: [0; ARENA_BYTES] }
+            }
+        }
+
+        impl Default for Scratch {
+            fn default() -> Self {
+                Self::new()
+            }
+        }
+    }
+}
+
+fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
+    let calls = plan.steps.iter().map(|step| {
+        let function = ident(&names[step.layer]);
+        quote! { #function(arena); }
+    });
+    let finish = match plan.graph.output_activation {
+        Activation::Tanh => quote! { tanh(dequantize_output(q)) },
+        _ => quote! { dequantize_output(q) },
+    };
+    let q15 = (plan.graph.output_activation == Activation::Tanh).then(|| {
+        quote! {
+            /// tanh of [`predict_quantized`]'s outputs in Q15 (`Q15_ONE` = 1.0), by table lookup:
+            /// no floating point at all.
+            pub fn output_q15(raw: &[i8; OUTPUT_LEN]) -> [i16; OUTPUT_LEN] {
+                let mut out = [0i16; OUTPUT_LEN];
+                for (y, &q) in out.iter_mut().zip(raw) {
+                    *y = TANH_Q15[(q as i32 - INT8_MIN) as usize];
+                }
+                out
+            }
+        }
+    });
+    quote! {
+        /// Runs the model on one scan (`[position][channel]` ranges, as the float model takes them)
+        /// and returns its [`OUTPUT_LEN`] outputs. Float is used only to quantize the input and to
+        /// dequantize the outputs.
+        pub fn predict(scan: &[f32; INPUT_LEN * INPUT_CHANNELS], scratch: &mut Scratch) -> [f32; OUTPUT_LEN] {
+            for (q, &x) in scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].iter_mut().zip(scan) {
+                *q = quantize_input(x);
+            }
+            let raw = run(&mut scratch.arena);
+            let mut out = [0.0f32; OUTPUT_LEN];
+            for (y, &q) in out.iter_mut().zip(&raw) {
+                *y = #finish;
+            }
+            out
+        }
+
+        /// Runs the model on an already-quantized scan (see [`quantize_input`]) and returns the raw
+        /// int8 outputs (before the output activation): integer arithmetic only.
+        pub fn predict_quantized(scan: &[i8; INPUT_LEN * INPUT_CHANNELS], scratch: &mut Scratch) -> [i8; OUTPUT_LEN] {
+            scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].copy_from_slice(scan);
+            run(&mut scratch.arena)
+        }
+
+        /// `clamp(round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT, -128, 127)`, rounding half away
+        /// from zero; NaN becomes the code of 0.0.
+        pub fn quantize_input(x: f32) -> i8 {
+            let q = round_half_away_from_zero(x / INPUT_QUANT_SCALE).saturating_add(INPUT_ZERO_POINT);
+            q.clamp(INT8_MIN, INT8_MAX) as i8
+        }
+
+        /// The real value of an int8 output code (before the output activation).
+        pub fn dequantize_output(q: i8) -> f32 {
+            OUTPUT_QUANT_SCALE * (q as i32 - OUTPUT_ZERO_POINT) as f32
+        }
+
+        #q15
+
+        /// The layers in order, on the arena; returns the int8 outputs.
+        fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
+            #(#calls)*
+            let mut raw = [0i8; OUTPUT_LEN];
+            raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]);
+            raw
+        }
+    }
+}
+
+fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -> TokenStream {
+    let function = ident(name);
+    let [read_at, write_at, weight, bias, multiplier, shift, zero_point, clamp_min, clamp_max, out_channels, row_len] =
+        ["READ_AT", "WRITE_AT", "WEIGHT", "BIAS", "MULTIPLIER", "SHIFT", "OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS", "ROW_LEN"]
+            .map(|what| const_ident(name, what));
+    let channels = layer.kind.out_channels();
+    let [read_v, write_v, channels_v, row_v] = [step.reads.offset, step.writes.offset, channels, layer.kind.row_len()].map(usize_literal);
+    let weights = i8_array(&layer.weight, layer.kind.row_len(), options.weights);
+    let biases = i32_vector(&layer.bias, options.weights);
+    let multipliers = i32_vector(&layer.requant.iter().map(|r| r.multiplier).collect::<Vec<_>>(), options.weights);
+    let shifts = i32_vector(&layer.requant.iter().map(|r| r.shift).collect::<Vec<_>>(), options.weights);
+    let zero_v = int_literal(layer.output.zero_point as i64);
+    let [min_v, max_v] = [layer.clamp.0, layer.clamp.1].map(|v| int_literal(v as i64));
+    let clamp_doc = if layer.activation == Activation::Relu { " Output clamp: the fused ReLU (the zero point) and int8's top." } else { " Output clamp: int8's range." };
+    let common = quote! {
+        const #read_at: usize = #read_v;
+        const #write_at: usize = #write_v;
+        const #out_channels: usize = #channels_v;
+        const #row_len: usize = #row_v;
+        /// Weights `[out_channel][row]`, int8, symmetric per output channel.
+        static #weight: [[i8; #row_len]; #out_channels] = #weights;
+        /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+        static #bias: [i32; #out_channels] = #biases;
+        /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+        static #multiplier: [i32; #out_channels] = #multipliers;
+        static #shift: [i32; #out_channels] = #shifts;
+        const #zero_point: i32 = #zero_v;
+        #[doc = #clamp_doc]
+        const #clamp_min: i32 = #min_v;
+        const #clamp_max: i32 = #max_v;
+    };
+    let requantize = quote! {
+        requantize(acc, #multiplier[c], #shift[c], #zero_point, #clamp_min, #clamp_max)
+    };
+    match layer.kind {
+        QKind::Conv1d { in_len, in_channels, kernel, stride, dilation, .. } => {
+            let [in_len_c, in_channels_c, out_len_c, kernel_c, stride_c, dilation_c] =
+                ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
+            let [in_len_v, in_channels_v, out_len_v, kernel_v, stride_v, dilation_v] =
+                [in_len, in_channels, layer.kind.out_len(), kernel, stride, dilation].map(usize_literal);
+            let doc = format!(
+                " {name}: {}, {} (ONNX node `{}`). Reads arena {}..{}, writes {}..{}{}.",
+                describe(layer),
+                layer.activation.name(),
+                layer.name,
+                step.reads.offset,
+                step.reads.end(),
+                step.writes.offset,
+                step.writes.end(),
+                if step.in_place {
+                    "; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels)"
+                } else {
+                    ""
+                }
+            );
+            let accumulate = if dilation == 1 {
+                quote! {
+                    let window = &arena[start..start + #kernel_c * #in_channels_c];
+                    for (c, y) in row.iter_mut().enumerate() {
+                        let acc = #bias[c] + dot_i8(window, &#weight[c]);
+                        *y = #requantize;
+                    }
+                }
+            } else {
+                quote! {
+                    for (c, y) in row.iter_mut().enumerate() {
+                        let mut acc = #bias[c];
+                        for (tap, taps) in #weight[c].chunks_exact(#in_channels_c).enumerate() {
+                            let at = start + tap * #dilation_c * #in_channels_c;
+                            acc += dot_i8(&arena[at..at + #in_channels_c], taps);
+                        }
+                        *y = #requantize;
+                    }
+                }
+            };
+            let in_place_check = step.in_place.then(|| quote! { const _: () = assert!(#out_channels <= #stride_c * #in_channels_c); });
+            quote! {
+                const #in_len_c: usize = #in_len_v;
+                const #in_channels_c: usize = #in_channels_v;
+                const #out_len_c: usize = #out_len_v;
+                const #kernel_c: usize = #kernel_v;
+                const #stride_c: usize = #stride_v;
+                const #dilation_c: usize = #dilation_v;
+                #common
+                // Valid padding: the last window ends inside the input; both regions fit the arena.
+                const _: () = assert!((#out_len_c - 1) * #stride_c + (#kernel_c - 1) * #dilation_c < #in_len_c);
+                const _: () = assert!(#read_at + #in_len_c * #in_channels_c <= ARENA_BYTES);
+                const _: () = assert!(#write_at + #out_len_c * #out_channels <= ARENA_BYTES);
+                #in_place_check
+
+                #[doc = #doc]
+                fn #function(arena: &mut [i8; ARENA_BYTES]) {
+                    for position in 0..#out_len_c {
+                        let start = #read_at + position * #stride_c * #in_channels_c;
+                        // The whole output row is computed before it is stored (see the in-place rule).
+                        let mut row = [0i8; #out_channels];
+                        #accumulate
+                        let at = #write_at + position * #out_channels;
+                        arena[at..at + #out_channels].copy_from_slice(&row);
+                    }
+                }
+            }
+        }
+        QKind::Dense { in_features, .. } => {
+            let in_features_c = const_ident(name, "IN_FEATURES");
+            let in_v = usize_literal(in_features);
+            let doc = format!(
+                " {name}: {}, {} (ONNX node `{}`). Reads arena {}..{}, writes {}..{}.",
+                describe(layer),
+                layer.activation.name(),
+                layer.name,
+                step.reads.offset,
+                step.reads.end(),
+                step.writes.offset,
+                step.writes.end()
+            );
+            quote! {
+                const #in_features_c: usize = #in_v;
+                #common
+                const _: () = assert!(#row_len == #in_features_c);
+                const _: () = assert!(#read_at + #in_features_c <= ARENA_BYTES && #write_at + #out_channels <= ARENA_BYTES);
+                // Input and output regions are disjoint (a dense output reads all of its input).
+                const _: () = assert!(#write_at + #out_channels <= #read_at || #read_at + #in_features_c <= #write_at);
+
+                #[doc = #doc]
+                fn #function(arena: &mut [i8; ARENA_BYTES]) {
+                    for c in 0..#out_channels {
+                        let acc = #bias[c] + dot_i8(&arena[#read_at..#read_at + #in_features_c], &#weight[c]);
+                        arena[#write_at + c] = #requantize;
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn emit_fixed_point() -> TokenStream {
+    quote! {
+        /// Integer dot product: i8 x i8 products summed in i32 (no overflow: |x w| <= 128 * 127 and
+        /// rows are far shorter than 2^31 / 2^14).
+        #[inline(always)]
+        fn dot_i8(x: &[i8], w: &[i8]) -> i32 {
+            x.iter().zip(w).map(|(&a, &b)| a as i32 * b as i32).sum()
+        }
+
+        /// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+        #[inline(always)]
+        fn requantize(acc: i32, multiplier: i32, shift: i32, zero_point: i32, min: i32, max: i32) -> i8 {
+            let left = if shift > 0 { shift } else { 0 };
+            let right = if shift > 0 { 0 } else { -shift };
+            let scaled = rounding_divide_by_pot(saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier), right);
+            let y = scaled + zero_point;
+            (if y < min { min } else if y > max { max } else { y }) as i8
+        }
+
+        /// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
+        /// saturates i32::MIN^2.
+        #[inline(always)]
+        fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
+            if a == i32::MIN && b == i32::MIN {
+                return i32::MAX;
+            }
+            let product = a as i64 * b as i64;
+            let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
+            ((product + nudge) / (1i64 << 31)) as i32
+        }
+
+        /// x / 2^exponent rounded to nearest, ties away from zero.
+        #[inline(always)]
+        fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
+            let mask = ((1i64 << exponent) - 1) as i32;
+            let remainder = x & mask;
+            let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
+            (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+        }
+
+        /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
+        /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
+        fn round_half_away_from_zero(v: f32) -> i32 {
+            let truncated = v as i32;
+            let fraction = v - truncated as f32;
+            if fraction >= 0.5 {
+                truncated.saturating_add(1)
+            } else if fraction <= -0.5 {
+                truncated.saturating_sub(1)
+            } else {
+                truncated
+            }
+        }
+    }
+}

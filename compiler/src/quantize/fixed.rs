@@ -1,0 +1,138 @@
+//! Fixed-point arithmetic of the TFLite int8 scheme (gemmlowp's rounding rules).
+//!
+//! A real multiplier `M` in (0, 1) is stored as an int32 `multiplier` in [2^30, 2^31) and a shift,
+//! `M = multiplier * 2^(shift - 31)`. An int32 accumulator is rescaled by
+//! `rounding_divide_by_pot(saturating_rounding_doubling_high_mul(acc << max(shift, 0), multiplier), max(-shift, 0))`
+//! exactly as TFLite's `MultiplyByQuantizedMultiplier` does, so our results are comparable with
+//! what TensorFlow Lite Micro computes on the paper's boards.
+//!
+//! These are the compiler-side definitions used by the quantizer and the reference interpreter.
+//! The generated module carries its own copy, emitted as text by the code generator; the two are
+//! tested against each other bit for bit on every recorded scan.
+
+/// An int32 multiplier and a power-of-two shift standing for a positive real factor.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct QuantizedMultiplier {
+    /// In [2^30, 2^31), or 0 for a zero factor.
+    pub multiplier: i32,
+    /// Left shift (positive) or right shift (negative) applied around the multiplication.
+    pub shift: i32,
+}
+
+impl QuantizedMultiplier {
+    /// TFLite's `QuantizeMultiplier`: split `real` into a Q31 mantissa and an exponent, rounding the
+    /// mantissa to nearest. Factors too small to represent (below 2^-31) become zero.
+    pub fn from_real(real: f64) -> QuantizedMultiplier {
+        if !(real.is_finite() && real > 0.0) {
+            return QuantizedMultiplier { multiplier: 0, shift: 0 };
+        }
+        let (mantissa, mut shift) = frexp(real);
+        let mut q = (mantissa * (1i64 << 31) as f64).round() as i64;
+        if q == 1i64 << 31 {
+            q /= 2;
+            shift += 1;
+        }
+        if shift < -31 {
+            return QuantizedMultiplier { multiplier: 0, shift: 0 };
+        }
+        QuantizedMultiplier { multiplier: q as i32, shift }
+    }
+
+    /// The real factor this stands for.
+    pub fn to_real(self) -> f64 {
+        self.multiplier as f64 * 2f64.powi(self.shift - 31)
+    }
+
+    /// `MultiplyByQuantizedMultiplier(x, multiplier, shift)`.
+    pub fn apply(self, x: i32) -> i32 {
+        let left = self.shift.max(0);
+        let right = (-self.shift).max(0);
+        rounding_divide_by_pot(saturating_rounding_doubling_high_mul(x.wrapping_shl(left as u32), self.multiplier), right)
+    }
+}
+
+/// `frexp`: `x = mantissa * 2^exponent` with `mantissa` in [0.5, 1) for positive finite `x`.
+fn frexp(x: f64) -> (f64, i32) {
+    let mut exponent = x.log2().floor() as i32 + 1;
+    let mut mantissa = x / 2f64.powi(exponent);
+    // log2 can be off by one ulp near powers of two; settle the mantissa into [0.5, 1).
+    while mantissa >= 1.0 {
+        mantissa /= 2.0;
+        exponent += 1;
+    }
+    while mantissa < 0.5 {
+        mantissa *= 2.0;
+        exponent -= 1;
+    }
+    (mantissa, exponent)
+}
+
+/// gemmlowp `SaturatingRoundingDoublingHighMul`: the high 32 bits of `2 a b`, rounded to nearest
+/// (with gemmlowp's nudge, ties go toward +infinity), saturating the one overflow case
+/// `a = b = i32::MIN`.
+pub fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
+    if a == i32::MIN && b == i32::MIN {
+        return i32::MAX;
+    }
+    let ab = a as i64 * b as i64;
+    let nudge: i64 = if ab >= 0 { 1 << 30 } else { 1 - (1 << 30) };
+    // Division, not a shift: C++ integer division truncates toward zero, and so does Rust's.
+    ((ab + nudge) / (1i64 << 31)) as i32
+}
+
+/// gemmlowp `RoundingDivideByPOT`: `x / 2^exponent` rounded to nearest, ties away from zero.
+pub fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
+    debug_assert!((0..=31).contains(&exponent));
+    let mask = ((1i64 << exponent) - 1) as i32;
+    let remainder = x & mask;
+    let threshold = (mask >> 1) + i32::from(x < 0);
+    (x >> exponent) + i32::from(remainder > threshold)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn high_mul_matches_the_gemmlowp_definition_on_worked_values() {
+        // 2 * a * b / 2^32 = a * b / 2^31, rounded: 2^30 * 2^30 / 2^31 = 2^29 exactly.
+        assert_eq!(saturating_rounding_doubling_high_mul(1 << 30, 1 << 30), 1 << 29);
+        // 3 * 2^30 / 2^31 = 1.5: (3 * 2^30 + 2^30) / 2^31 = 2. For -1.5 the nudge is 1 - 2^30:
+        // (-3 * 2^30 + 1 - 2^30) / 2^31 = -2 + 2^-31, truncated toward zero: -1. gemmlowp's ties go
+        // toward +infinity, not away from zero.
+        assert_eq!(saturating_rounding_doubling_high_mul(3, 1 << 30), 2);
+        assert_eq!(saturating_rounding_doubling_high_mul(-3, 1 << 30), -1);
+        // 0.5 -> 1; -0.5 -> (-2^30 + 1 - 2^30) / 2^31 = -1 + 2^-31 -> 0.
+        assert_eq!(saturating_rounding_doubling_high_mul(1, 1 << 30), 1);
+        assert_eq!(saturating_rounding_doubling_high_mul(-1, 1 << 30), 0);
+        // Not ties: b = 3 * 2^28 is 3/8 in Q31. -5 * 3/8 = -1.875 -> -2; -3 * 3/8 = -1.125 -> -1.
+        assert_eq!(saturating_rounding_doubling_high_mul(-5, 3 << 28), -2);
+        assert_eq!(saturating_rounding_doubling_high_mul(-3, 3 << 28), -1);
+        assert_eq!(saturating_rounding_doubling_high_mul(i32::MIN, i32::MIN), i32::MAX);
+    }
+
+    #[test]
+    fn divide_by_pot_rounds_half_away_from_zero() {
+        // 5 / 2 = 2.5 -> 3, -5 / 2 = -2.5 -> -3, 7 / 4 = 1.75 -> 2, -7 / 4 -> -2, 6 / 4 = 1.5 -> 2.
+        for (x, e, want) in [(5, 1, 3), (-5, 1, -3), (7, 2, 2), (-7, 2, -2), (6, 2, 2), (-6, 2, -2), (4, 2, 1), (123, 0, 123)] {
+            assert_eq!(rounding_divide_by_pot(x, e), want, "{x} / 2^{e}");
+        }
+    }
+
+    #[test]
+    fn quantized_multiplier_round_trips_and_scales() {
+        // 0.5 = 2^30 * 2^(0 - 31); 0.75 = 3 * 2^29 * 2^-31.
+        assert_eq!(QuantizedMultiplier::from_real(0.5), QuantizedMultiplier { multiplier: 1 << 30, shift: 0 });
+        assert_eq!(QuantizedMultiplier::from_real(0.75), QuantizedMultiplier { multiplier: 3 << 29, shift: 0 });
+        assert_eq!(QuantizedMultiplier::from_real(0.25), QuantizedMultiplier { multiplier: 1 << 30, shift: -1 });
+        for real in [0.003_f64, 0.0179, 0.49, 0.9999, 1.7, 3.0e-6] {
+            let q = QuantizedMultiplier::from_real(real);
+            assert!((q.to_real() - real).abs() <= real * 1e-9, "{real} -> {q:?}");
+            assert!(q.multiplier >= 1 << 30, "{real}: mantissa {q:?} not normalised");
+            // 1000 * real, to nearest: the fixed-point product agrees with f64 rounding.
+            let want = (1000.0 * real).round() as i32;
+            assert_eq!(q.apply(1000), want, "{real}");
+        }
+        assert_eq!(QuantizedMultiplier::from_real(0.0).apply(12345), 0);
+    }
+}

@@ -1,0 +1,407 @@
+//! int8 post-training quantization in the TFLite int8 scheme.
+//!
+//! ```text
+//! ir::Graph + calibrate::Ranges --quantize()--> QGraph --reference::run()--> int8 outputs
+//! ```
+//!
+//! The scheme (TensorFlow Lite's int8 spec, what TensorFlow Lite Micro runs on the paper's boards):
+//! - weights int8, symmetric, one scale per output channel, values in [-127, 127];
+//! - activations int8, asymmetric, one scale and zero point per tensor; every range is widened to
+//!   contain 0 so that 0.0 is exactly representable (the zero point is an integer);
+//! - bias int32 at scale `s_in * s_w[c]`, with the input zero point folded in at compile time:
+//!   `bias'[c] = round(b[c] / (s_in s_w[c])) - z_in * sum_k w_q[c][k]`, so the inner loop is a plain
+//!   i8 x i8 -> i32 dot product;
+//! - requantization `y = clamp(z_out + M[c](acc), lo, hi)` with `M[c] = s_in s_w[c] / s_out` as an
+//!   int32 multiplier and shift ([`fixed::QuantizedMultiplier`]), gemmlowp rounding;
+//! - ReLU fused as the clamp `lo = max(-128, z_out)`; the final tanh is applied after dequantizing
+//!   the two int8 outputs (float at the boundary only), or from a lookup table.
+//!
+//! Flatten disappears: channels-last data is already in flatten order.
+
+pub mod calibrate;
+pub mod fixed;
+pub mod reference;
+
+use crate::ir::{Activation, Graph, Op, Shape, Source};
+use crate::metadata::Metadata;
+use calibrate::Ranges;
+use fixed::QuantizedMultiplier;
+
+/// Largest magnitude of a symmetric int8 weight (TFLite leaves -128 unused for weights).
+pub const WEIGHT_MAX: i32 = 127;
+/// The int8 range of activations.
+pub const ACTIVATION_MIN: i32 = -128;
+pub const ACTIVATION_MAX: i32 = 127;
+
+/// Scale and zero point of an int8 tensor: `real = scale * (q - zero_point)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuantParams {
+    pub scale: f32,
+    pub zero_point: i32,
+}
+
+impl QuantParams {
+    /// Asymmetric int8 parameters covering `[min, max]` (widened to contain 0), TFLite's rule:
+    /// `scale = (max - min) / 255`, `zero_point = round(-128 - min / scale)` clamped to int8.
+    /// A range of zero width (a constant-zero tensor) gets `scale = 1`, documented fallback: every
+    /// value of such a tensor is 0, which that scale represents exactly.
+    pub fn from_range(min: f32, max: f32) -> QuantParams {
+        let (min, max) = (min.min(0.0), max.max(0.0));
+        let span = max - min;
+        if !(span > 0.0 && span.is_finite()) {
+            return QuantParams { scale: 1.0, zero_point: 0 };
+        }
+        let scale = span / (ACTIVATION_MAX - ACTIVATION_MIN) as f32;
+        let zero_point = (ACTIVATION_MIN as f32 - min / scale).round() as i32;
+        QuantParams { scale, zero_point: zero_point.clamp(ACTIVATION_MIN, ACTIVATION_MAX) }
+    }
+
+    /// `q = clamp(round(x / scale) + zero_point)`, rounding half away from zero as TFLite's
+    /// `Quantize` does. NaN maps to the zero point (the value 0.0).
+    pub fn quantize(&self, x: f32) -> i8 {
+        let q = (x / self.scale).round();
+        let q = if q.is_nan() { 0 } else { q.clamp(-1e9, 1e9) as i32 };
+        (q + self.zero_point).clamp(ACTIVATION_MIN, ACTIVATION_MAX) as i8
+    }
+
+    pub fn dequantize(&self, q: i8) -> f32 {
+        self.scale * (q as i32 - self.zero_point) as f32
+    }
+}
+
+/// Geometry of a quantized layer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum QKind {
+    Conv1d { in_len: usize, in_channels: usize, out_channels: usize, kernel: usize, stride: usize, dilation: usize },
+    Dense { in_features: usize, out_features: usize },
+}
+
+impl QKind {
+    pub fn out_channels(&self) -> usize {
+        match *self {
+            QKind::Conv1d { out_channels, .. } => out_channels,
+            QKind::Dense { out_features, .. } => out_features,
+        }
+    }
+
+    /// Weights per output channel.
+    pub fn row_len(&self) -> usize {
+        match *self {
+            QKind::Conv1d { in_channels, kernel, .. } => in_channels * kernel,
+            QKind::Dense { in_features, .. } => in_features,
+        }
+    }
+
+    pub fn out_len(&self) -> usize {
+        match *self {
+            QKind::Conv1d { in_len, kernel, stride, dilation, .. } => crate::ir::conv_out_len(in_len, kernel, stride, dilation).unwrap_or(0),
+            QKind::Dense { .. } => 1,
+        }
+    }
+
+    pub fn input_elements(&self) -> usize {
+        match *self {
+            QKind::Conv1d { in_len, in_channels, .. } => in_len * in_channels,
+            QKind::Dense { in_features, .. } => in_features,
+        }
+    }
+
+    pub fn output_elements(&self) -> usize {
+        self.out_len() * self.out_channels()
+    }
+
+    pub fn macs(&self) -> usize {
+        self.output_elements() * self.row_len()
+    }
+}
+
+/// One integer layer: `y[t][c] = clamp(z_out + M[c](bias[c] + sum_k x[..] w[c][k]), lo, hi)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QLayer {
+    /// ONNX node name (for reports and errors).
+    pub name: String,
+    pub kind: QKind,
+    /// Same layout as the float IR: `[out_channel][row]`.
+    pub weight: Vec<i8>,
+    /// Per output channel weight scale.
+    pub weight_scale: Vec<f32>,
+    /// int32 bias with the input zero point folded in.
+    pub bias: Vec<i32>,
+    /// Per output channel requantization `s_in s_w[c] / s_out`.
+    pub requant: Vec<QuantizedMultiplier>,
+    pub input: QuantParams,
+    pub output: QuantParams,
+    /// Output clamp (the fused ReLU, or the full int8 range).
+    pub clamp: (i8, i8),
+    /// The float activation this layer had. ReLU is the clamp; Tanh is applied after dequantizing.
+    pub activation: Activation,
+}
+
+/// A quantized model: the integer layers in execution order, the input quantization and what the
+/// boundary applies to the dequantized outputs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QGraph {
+    pub source: Source,
+    pub metadata: Metadata,
+    pub input_shape: Shape,
+    pub input: QuantParams,
+    pub layers: Vec<QLayer>,
+    /// Tanh of the last layer, applied to the dequantized outputs (Identity otherwise).
+    pub output_activation: Activation,
+    /// How the activation ranges were chosen.
+    pub calibration: calibrate::Summary,
+    /// Float parameters and MACs of the source graph (for reports).
+    pub params: usize,
+    pub macs: usize,
+}
+
+impl QGraph {
+    pub fn input_len(&self) -> usize {
+        self.input_shape.elements()
+    }
+
+    pub fn output_len(&self) -> usize {
+        self.layers.last().map_or(0, |l| l.kind.output_elements())
+    }
+
+    pub fn output_params(&self) -> QuantParams {
+        self.layers.last().map_or(self.input, |l| l.output)
+    }
+
+    /// Bytes of int8 weights, int32 biases and the per-channel multipliers and shifts.
+    pub fn weight_bytes(&self) -> usize {
+        self.layers.iter().map(|l| l.weight.len() + 4 * l.bias.len() + 8 * l.requant.len()).sum()
+    }
+
+    /// The float outputs for int8 outputs: dequantize, then the model's final activation.
+    pub fn finish(&self, raw: &[i8]) -> Vec<f32> {
+        let out = self.output_params();
+        raw.iter().map(|&q| self.output_activation.apply(out.dequantize(q))).collect()
+    }
+}
+
+/// Quantization failures. Calibration problems are reported by [`calibrate`]; these are about the
+/// graph.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum QuantizeError {
+    #[error("layer {layer}: bias {value} of output channel {channel} does not fit an int32 at scale {scale:e} (input scale x weight scale); the weights or input range are degenerate")]
+    BiasOverflow { layer: String, channel: usize, value: f64, scale: f64 },
+    #[error("layer {layer}: activation {activation} cannot be quantized here (only ReLU and identity inside the network, tanh at the output)")]
+    Activation { layer: String, activation: &'static str },
+    #[error("the calibration ranges were collected for a different graph ({found} tensors for {expected} layers)")]
+    RangeCount { found: usize, expected: usize },
+}
+
+/// Quantizes a validated float graph with the activation ranges from calibration.
+pub fn quantize(graph: &Graph, ranges: &Ranges) -> Result<QGraph, QuantizeError> {
+    let computing: Vec<_> = graph.nodes.iter().filter(|n| !matches!(n.op, Op::Flatten { .. })).collect();
+    if ranges.layers.len() != computing.len() {
+        return Err(QuantizeError::RangeCount { found: ranges.layers.len(), expected: computing.len() });
+    }
+    let input = QuantParams::from_range(ranges.input.0, ranges.input.1);
+    let mut current = input;
+    let mut layers = Vec::with_capacity(computing.len());
+    let last = computing.len().saturating_sub(1);
+    let mut output_activation = Activation::Identity;
+    for (index, (node, &(lo, hi))) in computing.iter().zip(&ranges.layers).enumerate() {
+        let (kind, weight, bias, activation) = match &node.op {
+            Op::Conv1d(c) => (
+                QKind::Conv1d {
+                    in_len: c.in_len,
+                    in_channels: c.in_channels,
+                    out_channels: c.out_channels,
+                    kernel: c.kernel,
+                    stride: c.stride,
+                    dilation: c.dilation,
+                },
+                &c.weight,
+                &c.bias,
+                c.activation,
+            ),
+            Op::Dense(d) => (QKind::Dense { in_features: d.in_features, out_features: d.out_features }, &d.weight, &d.bias, d.activation),
+            Op::Flatten { .. } => continue,
+        };
+        match activation {
+            Activation::Tanh if index == last => output_activation = Activation::Tanh,
+            Activation::Tanh => return Err(QuantizeError::Activation { layer: node.name.clone(), activation: "tanh" }),
+            Activation::Relu | Activation::Identity => {}
+        }
+        let output = QuantParams::from_range(lo, hi);
+        let layer = quantize_layer(&node.name, kind, weight, bias, activation, current, output)?;
+        current = output;
+        layers.push(layer);
+    }
+    Ok(QGraph {
+        source: graph.source.clone(),
+        metadata: graph.metadata.clone(),
+        input_shape: graph.input,
+        input,
+        layers,
+        output_activation,
+        calibration: ranges.summary.clone(),
+        params: graph.params(),
+        macs: graph.macs(),
+    })
+}
+
+fn quantize_layer(
+    name: &str,
+    kind: QKind,
+    weight: &[f32],
+    bias: &[f32],
+    activation: Activation,
+    input: QuantParams,
+    output: QuantParams,
+) -> Result<QLayer, QuantizeError> {
+    let row_len = kind.row_len();
+    let channels = kind.out_channels();
+    let mut q_weight = Vec::with_capacity(weight.len());
+    let mut weight_scale = Vec::with_capacity(channels);
+    let mut q_bias = Vec::with_capacity(channels);
+    let mut requant = Vec::with_capacity(channels);
+    for c in 0..channels {
+        let row = &weight[c * row_len..(c + 1) * row_len];
+        let max_abs = row.iter().fold(0.0f32, |m, w| m.max(w.abs()));
+        // An all-zero channel: any scale represents it; 1 keeps the multiplier finite.
+        let s_w = if max_abs > 0.0 { max_abs / WEIGHT_MAX as f32 } else { 1.0 };
+        let q_row: Vec<i8> = row.iter().map(|w| ((w / s_w).round() as i32).clamp(-WEIGHT_MAX, WEIGHT_MAX) as i8).collect();
+        let bias_scale = input.scale as f64 * s_w as f64;
+        let b = (bias[c] as f64 / bias_scale).round();
+        let zero_point_term = input.zero_point as i64 * q_row.iter().map(|&w| w as i64).sum::<i64>();
+        let folded = b - zero_point_term as f64;
+        if !(folded.abs() < i32::MAX as f64 / 2.0) {
+            return Err(QuantizeError::BiasOverflow { layer: name.to_string(), channel: c, value: bias[c] as f64, scale: bias_scale });
+        }
+        q_bias.push(folded as i32);
+        requant.push(QuantizedMultiplier::from_real(bias_scale / output.scale as f64));
+        weight_scale.push(s_w);
+        q_weight.extend(q_row);
+    }
+    let lo = match activation {
+        Activation::Relu => output.zero_point.max(ACTIVATION_MIN),
+        _ => ACTIVATION_MIN,
+    };
+    Ok(QLayer {
+        name: name.to_string(),
+        kind,
+        weight: q_weight,
+        weight_scale,
+        bias: q_bias,
+        requant,
+        input,
+        output,
+        clamp: (lo as i8, ACTIVATION_MAX as i8),
+        activation,
+    })
+}
+
+pub use calibrate::calibrate;
+pub use calibrate::Method as CalibrationMethod;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn asymmetric_params_follow_the_tflite_rule() {
+        // [0, 10] m: scale 10/255, zero point -128 (0.0 is the lowest code).
+        let p = QuantParams::from_range(0.0, 10.0);
+        assert!((p.scale - 10.0 / 255.0).abs() < 1e-9);
+        assert_eq!(p.zero_point, -128);
+        assert_eq!(p.quantize(0.0), -128);
+        assert_eq!(p.quantize(10.0), 127);
+        assert_eq!(p.quantize(20.0), 127, "clamped");
+        assert_eq!(p.quantize(f32::NAN), -128, "NaN is the value 0");
+        // [-1, 3]: scale 4/255, zero point round(-128 + 63.75) = -64.
+        let p = QuantParams::from_range(-1.0, 3.0);
+        assert_eq!(p.zero_point, -64);
+        // A range that excludes 0 is widened: [2, 5] behaves as [0, 5].
+        assert_eq!(QuantParams::from_range(2.0, 5.0), QuantParams::from_range(0.0, 5.0));
+        // Constant zero: the documented fallback.
+        assert_eq!(QuantParams::from_range(0.0, 0.0), QuantParams { scale: 1.0, zero_point: 0 });
+    }
+}
+
+/// Which calibration method to use.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Choice {
+    /// Calibrate with every method in [`CANDIDATES`] and keep the one whose int8 outputs are
+    /// closest to the float model's on the calibration scans (the default).
+    Best,
+    Fixed(calibrate::Method),
+}
+
+/// The methods [`Choice::Best`] compares.
+pub const CANDIDATES: [calibrate::Method; 2] = [calibrate::Method::MinMax, calibrate::Method::Percentile(calibrate::Method::DEFAULT_PERCENTILE)];
+
+/// How one calibration method did: int8 (reference interpreter) vs the float IR on the
+/// calibration scans, in model output units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Candidate {
+    pub method: calibrate::Method,
+    pub mean_abs_error: f64,
+    pub max_abs_error: f64,
+}
+
+/// A quantized graph and how its calibration was chosen.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Quantized {
+    pub graph: QGraph,
+    /// Every method tried, the chosen one first.
+    pub candidates: Vec<Candidate>,
+}
+
+/// Calibration or quantization failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Int8Error {
+    #[error(transparent)]
+    Calibration(#[from] calibrate::CalibrationError),
+    #[error(transparent)]
+    Quantize(#[from] QuantizeError),
+}
+
+/// Calibrates `graph` on `scans` and quantizes it, choosing the method as `choice` says.
+/// `progress(done, total)` is called as scans are processed (calibration and scoring).
+pub fn calibrate_and_quantize(
+    graph: &Graph,
+    scans: &[Vec<f32>],
+    choice: Choice,
+    source: &str,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Quantized, Int8Error> {
+    let methods: Vec<calibrate::Method> = match choice {
+        Choice::Best => CANDIDATES.to_vec(),
+        Choice::Fixed(method) => vec![method],
+    };
+    let total = scans.len() * methods.len() * if methods.len() > 1 { 2 } else { 1 };
+    let mut done = 0;
+    let float: Vec<Vec<f32>> = if methods.len() > 1 { scans.iter().map(|s| crate::ir::evaluate(graph, s)).collect() } else { Vec::new() };
+    let mut results = Vec::new();
+    for method in methods.iter().copied() {
+        let ranges = calibrate::calibrate(graph, scans, method, source, &mut |_| {
+            done += 1;
+            progress(done, total);
+        })?;
+        let q = quantize(graph, &ranges)?;
+        let (mut sum, mut max, mut count) = (0.0f64, 0.0f64, 0usize);
+        if methods.len() > 1 {
+            for (scan, want) in scans.iter().zip(&float) {
+                for (got, want) in reference::run(&q, scan).iter().zip(want) {
+                    let err = (*got as f64 - *want as f64).abs();
+                    sum += err;
+                    max = max.max(err);
+                    count += 1;
+                }
+                done += 1;
+                progress(done, total);
+            }
+        }
+        let candidate = Candidate { method, mean_abs_error: if count > 0 { sum / count as f64 } else { f64::NAN }, max_abs_error: max };
+        results.push((q, candidate));
+    }
+    // Lowest mean error first (a single fixed method has NaN and stays alone).
+    results.sort_by(|a, b| a.1.mean_abs_error.total_cmp(&b.1.mean_abs_error));
+    let candidates = results.iter().map(|(_, c)| c.clone()).collect();
+    let graph = results.into_iter().next().map(|(q, _)| q).ok_or(Int8Error::Calibration(calibrate::CalibrationError::Empty))?;
+    Ok(Quantized { graph, candidates })
+}
