@@ -59,6 +59,10 @@ ALL_MODELS = ["tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_l", 
 # the smallest MLP (a Gemm-only chain); the larger MLPs would add ~1.6 MB for no new op.
 FIXTURE_MODELS = {"tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_s"}
 KERAS_ONNX_TOLERANCE = 1e-5
+# Issue 5 item 7: accuracy targets of int8 vs fp32 for TinyLidarNet L/M/S (only reported here).
+TARGET_STEER_MAE_DEG = 0.5
+TARGET_STEER_MAX_DEG = 2.0
+TARGET_SPEED_MAE_M_S = 0.05
 SEED = 20261212
 
 # TensorFlow Lite Micro's Python interpreter (pip package tflite-micro) lives in its own venv; it runs
@@ -981,16 +985,21 @@ def markdown(report, out_dir):
     for name, r in report["models"].items():
         lines.append(f"| (source) models/{r['onnx']} | {os.path.getsize(os.path.join(HERE, r['onnx']))} | {r['onnx_sha256']} |")
     lines.append(f"| (source) {report['scans']['file']} | {os.path.getsize(SCANS_PATH)} | {report['scans']['sha256']} |")
-    lines += ["", "| model | resolver | steering MAE deg | steering max deg | speed MAE m/s | speed max m/s |",
-              "|---|---|---|---|---|---|"]
+    lines += ["", "| model | runtime | steering MAE deg | steering max deg | speed MAE m/s | speed max m/s | "
+              "issue 5 targets (TinyLidarNet) |", "|---|---|---|---|---|---|---|"]
     for name, r in report["models"].items():
         for res, label in (("default", "LiteRT default (XNNPACK)"), ("builtin_ref", "LiteRT BUILTIN_REF"),
                            ("tflm", "TFLite Micro")):
             if res not in r["accuracy_vs_fp32"]:
                 continue
             a = r["accuracy_vs_fp32"][res]
+            missed = [what for what, bad in (("steering MAE", a["steering_mae_deg"] > TARGET_STEER_MAE_DEG),
+                                             ("steering max", a["steering_max_deg"] > TARGET_STEER_MAX_DEG),
+                                             ("speed MAE", a["speed_mae_m_s"] > TARGET_SPEED_MAE_M_S)) if bad]
+            target = ("-" if not name.startswith("tinylidarnet") else
+                      "met" if not missed else "missed: " + ", ".join(missed))
             lines.append(f"| {name} | {label} | {a['steering_mae_deg']:.3f} | {a['steering_max_deg']:.3f} | "
-                         f"{a['speed_mae_m_s']:.4f} | {a['speed_max_m_s']:.4f} |")
+                         f"{a['speed_mae_m_s']:.4f} | {a['speed_max_m_s']:.4f} | {target} |")
     lines += ["", "| model | default != REF (of 800 values) | steps (count) | TFLM != REF: outputs (steps) / pre-TANH / "
               "outputs with equal pre-TANH | QDQ ONNX in onnxruntime == REF | "
               "CONV_2D mismatches double / single rounding | FC mismatches double / single / float64 round | "
