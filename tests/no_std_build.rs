@@ -1,4 +1,4 @@
-//! The generated modules build as a `no_std` library for `thumbv6m-none-eabi` (RP2040's Cortex-M0+),
+//! The generated modules (fp32 and int8) build as a `no_std` library for `thumbv6m-none-eabi` (RP2040's Cortex-M0+),
 //! with `#![forbid(unsafe_code)]`. The test writes a small crate around the modules build.rs
 //! generated and runs `cargo build --target thumbv6m-none-eabi --release` on it.
 //!
@@ -20,7 +20,7 @@ fn generated_modules_build_for_thumbv6m() {
     )
     .expect("write Cargo.toml");
     let mut lib = String::from("#![no_std]\n#![forbid(unsafe_code)]\n");
-    for model in ["tinylidarnet_l", "tinylidarnet_s", "mlp256_s", "tiny_cnn"] {
+    for model in ["tinylidarnet_l", "tinylidarnet_s", "mlp256_s", "tiny_cnn", "tinylidarnet_l_int8", "tinylidarnet_s_int8", "mlp256_s_int8", "tiny_cnn_int8"] {
         lib.push_str(&format!("#[path = {:?}]\npub mod {model};\n", Path::new(out_dir).join(format!("{model}.rs")).display().to_string()));
     }
     std::fs::write(src.join("lib.rs"), lib).expect("write lib.rs");

@@ -49,7 +49,7 @@ fn best(rounds: usize, scans: usize, mut pass: impl FnMut() -> Duration) -> f64 
     (0..rounds.max(1)).map(|_| per_inference(pass(), scans)).fold(f64::INFINITY, f64::min)
 }
 
-/// LiteRT medians per model (`call_us`: float in, quantize, invoke, dequantize, as our `predict`).
+/// LiteRT timings per model from `models/litert_bench.py --json`.
 fn litert(python: &Path) -> Result<serde_json::Value, String> {
     let script = root().join("models/litert_bench.py");
     let output = Command::new(python)
@@ -112,7 +112,7 @@ fn run(args: Args) -> Result<(), String> {
             ours_us = ours_us.min(per_inference((fp32.time)(&scans, 1), n));
             int8_us = int8_us.min(per_inference((int8.time)(&scans, 1), n));
         }
-        let lite = litert.as_ref().and_then(|v| v["models"][name]["int8"]["call_us"]["median"].as_f64());
+        let lite = litert.as_ref().and_then(|v| v["models"][name]["int8"]["invoke_us"]["median"].as_f64());
         let fmt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
         let ratio = |a: Option<f64>, b: f64| a.map_or("-".to_string(), |a| format!("{:.2}x", a / b));
         println!(
@@ -127,7 +127,7 @@ fn run(args: Args) -> Result<(), String> {
             ratio(Some(tract_us), ours_us)
         );
     }
-    println!("ratios > 1 mean ours is faster; LiteRT = models/litert_bench.py call_us median (float in, quantize, invoke, dequantize)");
+    println!("ratios > 1 mean ours is faster; LiteRT = models/litert_bench.py invoke_us median (int8 already in the input tensor: no Python or quantization cost), ours = f32 in, quantize, run, dequantize");
     Ok(())
 }
 

@@ -84,11 +84,12 @@ fn emit_header(plan: &ArenaPlan, names: &[String]) -> TokenStream {
         String::new(),
         format!("- Source model: `{}`, sha256 `{}`", source.file_name, source.sha256),
         format!(
-            "- Input `{}`: {} values, quantized `q = clamp(round(x / {:e}) + {}, -128, 127)` (round half away from zero); output `{}`: {} values",
+            "- Input `{}`: {} values, quantized `q = clamp(round(x / {:e}) {} {}, -128, 127)` (round half away from zero); output `{}`: {} values",
             source.input_name,
             graph.input_len(),
             graph.input.scale,
-            graph.input.zero_point,
+            if graph.input.zero_point < 0 { '-' } else { '+' },
+            graph.input.zero_point.unsigned_abs(),
             source.output_name,
             graph.output_len()
         ),
@@ -464,11 +465,25 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -
 
 fn emit_fixed_point() -> TokenStream {
     quote! {
-        /// Integer dot product: i8 x i8 products summed in i32 (no overflow: |x w| <= 128 * 127 and
-        /// rows are far shorter than 2^31 / 2^14).
+        /// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
+        /// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
+        /// single i32 running sum of i32 products does not (integer sums are exact in any order).
+        const DOT_I8_LANES: usize = 32;
+
+        /// Integer dot product: i8 x i8 products summed in i32 (no overflow: |x w| <= 2^14 and rows
+        /// are far shorter than 2^31 / 2^14).
         #[inline(always)]
         fn dot_i8(x: &[i8], w: &[i8]) -> i32 {
-            x.iter().zip(w).map(|(&a, &b)| a as i32 * b as i32).sum()
+            let mut lanes = [0i32; DOT_I8_LANES];
+            let x_chunks = x.chunks_exact(DOT_I8_LANES);
+            let w_chunks = w.chunks_exact(DOT_I8_LANES);
+            let tail: i32 = x_chunks.remainder().iter().zip(w_chunks.remainder()).map(|(&a, &b)| a as i32 * b as i32).sum();
+            for (xs, ws) in x_chunks.zip(w_chunks) {
+                for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
+                    *lane += (a as i16 * b as i16) as i32;
+                }
+            }
+            lanes.iter().sum::<i32>() + tail
         }
 
         /// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
