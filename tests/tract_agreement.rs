@@ -36,10 +36,10 @@ fn every_bundled_model_matches_tract_within_tolerance() {
     assert!(failures.is_empty(), "disagreement with tract:\n{}", failures.join("\n"));
 }
 
-/// Outputs that are saturated on the recorded scans. mlp256_m's speed output is stuck near 1 after
-/// training (models/README.md); agreement on it is weak evidence, so it is listed, and the test
-/// checks the list stays true.
-const SATURATED_OUTPUTS: &[(&str, usize)] = &[("mlp256_m", 1)];
+/// Outputs that are saturated on the recorded scans (agreement on them would be weak evidence).
+/// None of the retrained models has one (the first mlp256_m had its speed output stuck near 1);
+/// the test checks the list stays true.
+const SATURATED_OUTPUTS: &[(&str, usize)] = &[];
 
 /// The outputs vary and are not saturated: a tanh stuck at +-1 would make any implementation "agree".
 #[test]
