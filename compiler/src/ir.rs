@@ -33,6 +33,14 @@ pub enum Shape {
 }
 
 impl Shape {
+    /// `(positions, channels)`: a vector is `len` positions of one channel.
+    pub fn positions_and_channels(&self) -> (usize, usize) {
+        match *self {
+            Shape::Sequence { len, channels } => (len, channels),
+            Shape::Vector { len } => (len, 1),
+        }
+    }
+
     /// Number of scalar values in the tensor.
     pub fn elements(&self) -> usize {
         match *self {

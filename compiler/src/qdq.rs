@@ -120,12 +120,9 @@ pub fn to_onnx(graph: &QGraph) -> pb::ModelProto {
     b.floats(in_scale, &[], vec![graph.input.scale]);
     b.ints(in_zero, &[], DataType::Int8, vec![graph.input.zero_point]);
     b.node("DequantizeLinear", "scan_dequantize", &["scan_q", in_scale, in_zero], "scan", vec![]);
-    let channels = match graph.input_shape {
-        crate::ir::Shape::Sequence { channels, .. } => channels,
-        crate::ir::Shape::Vector { .. } => 1,
-    };
+    let (positions, channels) = graph.input_shape.positions_and_channels();
     // Channels-last [1, len, channels] -> ONNX's NCW [1, channels, len].
-    b.int64s("scan_shape", vec![1, (values / channels.max(1)) as i64, channels as i64]);
+    b.int64s("scan_shape", vec![1, positions as i64, channels as i64]);
     b.node("Reshape", "scan_reshape", &["scan", "scan_shape"], "scan_nlc", vec![]);
     b.node("Transpose", "scan_transpose", &["scan_nlc"], "scan_ncw", vec![attr_ints("perm", &[0, 2, 1])]);
     let mut current = "scan_ncw".to_string();

@@ -4,7 +4,7 @@ use std::fmt;
 
 use serde::Serialize;
 
-use crate::ir::{Op, Shape};
+use crate::ir::Op;
 use crate::plan::Plan;
 
 /// Bytes of one fp32 value.
@@ -69,10 +69,7 @@ impl Report {
                 macs: node.op.macs(),
             })
             .collect();
-        let (input_len, input_channels) = match graph.input {
-            Shape::Sequence { len, channels } => (len, channels),
-            Shape::Vector { len } => (len, 1),
-        };
+        let (input_len, input_channels) = graph.input.positions_and_channels();
         let output_len = graph.output().elements();
         let params = graph.params();
         Report {

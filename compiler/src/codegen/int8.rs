@@ -9,7 +9,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::helpers::{f32_literal, i32_vector, i8_array, int_literal, usize_literal};
-use super::{const_ident, doc_lines, emit_metadata, ident, math, CodegenError, Module, Options};
+use super::{const_ident, doc_lines, emit_metadata, emit_source_consts, ident, math, CodegenError, Module, Options};
 use crate::arena::{ArenaPlan, ArenaStep};
 use crate::ir::Activation;
 use crate::quantize::{QKind, QLayer};
@@ -159,14 +159,8 @@ fn emit_header(plan: &ArenaPlan, names: &[String]) -> TokenStream {
 fn emit_consts(plan: &ArenaPlan) -> TokenStream {
     let graph = &plan.graph;
     let source = &graph.source;
-    let (file, sha) = (&source.file_name, &source.sha256);
-    let channels = match graph.input_shape {
-        crate::ir::Shape::Sequence { channels, .. } => channels,
-        crate::ir::Shape::Vector { .. } => 1,
-    };
-    let input_len = usize_literal(graph.input_len() / channels.max(1));
-    let input_channels = usize_literal(channels);
-    let output_len = usize_literal(graph.output_len());
+    let (positions, channels) = graph.input_shape.positions_and_channels();
+    let source_consts = emit_source_consts(source, positions, channels, graph.output_len());
     let params = usize_literal(graph.params);
     let macs = usize_literal(graph.macs);
     let weight_bytes = usize_literal(graph.weight_bytes());
@@ -197,16 +191,7 @@ fn emit_consts(plan: &ArenaPlan) -> TokenStream {
         }
     });
     quote! {
-        /// File name of the ONNX model this module was compiled from.
-        pub const SOURCE_MODEL: &str = #file;
-        /// sha256 of the ONNX model's bytes.
-        pub const SOURCE_SHA256: &str = #sha;
-        /// Scan positions the model takes.
-        pub const INPUT_LEN: usize = #input_len;
-        /// Values per scan position (1 for a plain range scan).
-        pub const INPUT_CHANNELS: usize = #input_channels;
-        /// Values [`predict`] returns.
-        pub const OUTPUT_LEN: usize = #output_len;
+        #source_consts
         /// Trainable parameters of the float model.
         pub const PARAMS: usize = #params;
         /// Multiply-accumulates per inference.

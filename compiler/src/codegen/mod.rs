@@ -12,7 +12,7 @@ mod math;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
 
-use crate::ir::{Activation, Conv1d, Dense, Node, NodeId, Op};
+use crate::ir::{Activation, Conv1d, Dense, Node, NodeId, Op, Source};
 use crate::metadata::{Entry, Metadata, Origin};
 use crate::plan::{Location, Plan, Step};
 use crate::report::Report;
@@ -167,16 +167,11 @@ fn emit_header(plan: &Plan, report: &Report, names: &LayerNames) -> TokenStream 
     }
 }
 
-fn emit_model_consts(plan: &Plan, report: &Report) -> TokenStream {
-    let input_len = usize_literal(report.input_len);
-    let input_channels = usize_literal(report.input_channels);
-    let output_len = usize_literal(report.output_len);
-    let params = usize_literal(report.params);
-    let macs = usize_literal(report.macs);
-    let weight_bytes = usize_literal(report.weight_bytes);
-    let [ping, pong] = plan.declared_scratch_elements().map(usize_literal);
-    let sha = &plan.graph.source.sha256;
-    let file = &plan.graph.source.file_name;
+/// The constants every generated module (fp32 or int8) starts with: where it came from and its
+/// input and output sizes.
+pub(crate) fn emit_source_consts(source: &Source, input_len: usize, input_channels: usize, output_len: usize) -> TokenStream {
+    let (file, sha) = (&source.file_name, &source.sha256);
+    let [input_len, input_channels, output_len] = [input_len, input_channels, output_len].map(usize_literal);
     quote! {
         /// File name of the ONNX model this module was compiled from.
         pub const SOURCE_MODEL: &str = #file;
@@ -188,6 +183,17 @@ fn emit_model_consts(plan: &Plan, report: &Report) -> TokenStream {
         pub const INPUT_CHANNELS: usize = #input_channels;
         /// Values [`predict`] returns.
         pub const OUTPUT_LEN: usize = #output_len;
+    }
+}
+
+fn emit_model_consts(plan: &Plan, report: &Report) -> TokenStream {
+    let source_consts = emit_source_consts(&plan.graph.source, report.input_len, report.input_channels, report.output_len);
+    let params = usize_literal(report.params);
+    let macs = usize_literal(report.macs);
+    let weight_bytes = usize_literal(report.weight_bytes);
+    let [ping, pong] = plan.declared_scratch_elements().map(usize_literal);
+    quote! {
+        #source_consts
         /// Trainable parameters of the model.
         pub const PARAMS: usize = #params;
         /// Multiply-accumulates per inference.
