@@ -6,6 +6,9 @@
 //! bundled recorded scans `models/data/recorded_scans.mcap` with the default method choice, as the
 //! CLI does without `--scans`).
 //!
+//! Each pre-quantized fixture `models/quantized/<name>_int8_qdq.onnx` is compiled with its own
+//! scales, once per TFLite runtime to reproduce (`<name>_int8_qdq_litert`, `<name>_int8_qdq_tflm`).
+//!
 //! It writes `models.rs`, which `src/lib.rs` includes: one `#[path]` module per model (so each
 //! generated file keeps its own `//!` header and inner attributes) and tables of them.
 
@@ -65,11 +68,57 @@ fn main() {
         writeln!(modules, "#[path = {:?}]\npub mod {int8_name};", file.display().to_string()).unwrap();
         write_int8_entry(&mut int8_table, &name, &int8_name, model);
     }
+    let prequantized_table = compile_prequantized(&root, &out, &mut modules);
     let source = format!(
         "{modules}\n/// Every compiled model, in file-name order.\npub const MODELS: &[CompiledModel] = &[\n{table}];\n\
-         \n/// The int8 module of every model, in file-name order.\npub const INT8_MODELS: &[CompiledInt8Model] = &[\n{int8_table}];\n"
+         \n/// The int8 module of every model, in file-name order.\npub const INT8_MODELS: &[CompiledInt8Model] = &[\n{int8_table}];\n\
+         \n/// Every pre-quantized fixture, once per runtime.\npub const PREQUANTIZED_MODELS: &[PrequantizedModel] = &[\n{prequantized_table}];\n"
     );
     std::fs::write(out.join("models.rs"), source).expect("OUT_DIR is writable");
+}
+
+/// Compiles every `models/quantized/<name>_int8_qdq.onnx` with its own quantization, matching LiteRT's
+/// reference kernels (`<name>_int8_qdq_litert`) and TensorFlow Lite Micro (`<name>_int8_qdq_tflm`).
+fn compile_prequantized(root: &Path, out: &Path, modules: &mut String) -> String {
+    use tinylidar_compile::quantize::from_file::Runtime;
+    let folder = root.join("models/quantized");
+    println!("cargo::rerun-if-changed={}", folder.display());
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&folder)
+        .expect("models/quantized exists")
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter(|path| path.file_name().is_some_and(|n| n.to_string_lossy().ends_with("_int8_qdq.onnx")))
+        .collect();
+    files.sort();
+    let mut table = String::new();
+    for file in &files {
+        let imported = tinylidar_compile::import::import(file).unwrap_or_else(|e| panic!("importing {}: {e}", file.display()));
+        let quantization = imported.quantization.as_ref().unwrap_or_else(|| panic!("{} has no QDQ quantization", file.display()));
+        let stem = emit::module_name(file);
+        let name = stem.trim_end_matches("_int8_qdq");
+        for (runtime, tag) in [(Runtime::LiteRtReference, "litert"), (Runtime::TfliteMicro, "tflm")] {
+            let compiled = tinylidar_compile::compile_prequantized(&imported.graph, quantization, runtime, &codegen::Options::default())
+                .unwrap_or_else(|e| panic!("tinylidar-compile failed on {}: {e}", file.display()));
+            let module = format!("{stem}_{tag}");
+            let path = out.join(format!("{module}.rs"));
+            emit::write_module(&compiled.module, &path).expect("OUT_DIR is writable");
+            writeln!(modules, "#[path = {:?}]\npub mod {module};", path.display().to_string()).unwrap();
+            writeln!(
+                table,
+                "    PrequantizedModel {{ name: {name:?}, runtime: {tag:?}, qdq: {qdq:?}, input_len: {m}::INPUT_LEN, output_len: {m}::OUTPUT_LEN, \
+                 predict_quantized: |scan, out| {{ \
+                 let scan: &[i8; {m}::INPUT_LEN] = scan.try_into().expect(\"scan length is INPUT_LEN\"); \
+                 let mut scratch = Box::new({m}::Scratch::new()); \
+                 out.copy_from_slice(&{m}::predict_quantized(scan, &mut scratch)); }}, \
+                 output_int8: |raw, out| {{ \
+                 let raw: &[i8; {m}::OUTPUT_LEN] = raw.try_into().expect(\"raw length is OUTPUT_LEN\"); \
+                 out.copy_from_slice(&{m}::output_int8(raw)); }} }},",
+                qdq = file.display().to_string(),
+                m = module,
+            )
+            .unwrap();
+        }
+    }
+    table
 }
 
 fn write_entry(table: &mut String, name: &str, model: &Path) {

@@ -56,6 +56,23 @@ pub struct CompiledInt8Model {
     pub time: fn(scans: &[Vec<f32>], rounds: usize) -> std::time::Duration,
 }
 
+/// One pre-quantized fixture (`models/quantized/<name>_int8_qdq.onnx`, tf2onnx from an int8
+/// .tflite) compiled with its own scales by the build script, once per TFLite runtime to match.
+pub struct PrequantizedModel {
+    /// The float model's name (`tinylidarnet_s`).
+    pub name: &'static str,
+    /// `litert` (LiteRT BUILTIN_REF) or `tflm` (TensorFlow Lite Micro).
+    pub runtime: &'static str,
+    /// Absolute path of the QDQ file.
+    pub qdq: &'static str,
+    pub input_len: usize,
+    pub output_len: usize,
+    /// The generated `predict_quantized` (int8 in, raw int8 out: the input of TFLite's TANH).
+    pub predict_quantized: fn(scan: &[i8], out: &mut [i8]),
+    /// The generated `output_int8` (raw int8 in, the model's own int8 tanh output out).
+    pub output_int8: fn(raw: &[i8], out: &mut [i8]),
+}
+
 impl CompiledInt8Model {
     /// Looks an int8 module up by the float model's name.
     pub fn named(name: &str) -> Option<&'static CompiledInt8Model> {
@@ -77,6 +94,6 @@ impl CompiledInt8Model {
 
 /// The generated modules, one per model (`models::tinylidarnet_l`, ...).
 pub mod models {
-    use super::{CompiledInt8Model, CompiledModel};
+    use super::{CompiledInt8Model, CompiledModel, PrequantizedModel};
     include!(concat!(env!("OUT_DIR"), "/models.rs"));
 }

@@ -62,3 +62,23 @@ fn bundled_models_int8_with_summarised_weights() {
         settings().bind(|| insta::assert_snapshot!(format!("{model}_int8"), text));
     }
 }
+
+/// A pre-quantized fixture compiled with its own scales, once per TFLite runtime it reproduces (the
+/// LiteRT one differs in its Dense requantization, `requantize_f64`).
+#[test]
+fn prequantized_fixtures_with_summarised_weights() {
+    use tinylidar_compile::quantize::from_file::Runtime;
+    for model in ["tinylidarnet_s", "mlp256_s"] {
+        let path = common::repo_path(&format!("models/quantized/{model}_int8_qdq.onnx"));
+        let imported = tinylidar_compile::import::import(&path).expect("imports");
+        let file = imported.quantization.as_ref().expect("a QDQ file");
+        for (runtime, tag) in [(Runtime::LiteRtReference, "litert"), (Runtime::TfliteMicro, "tflm")] {
+            let text = tinylidar_compile::compile_prequantized(&imported.graph, file, runtime, &Options { weights: WeightText::Summarised })
+                .expect("compiles")
+                .module
+                .text;
+            assert_eq!(text.contains("fn requantize_f64"), runtime == Runtime::LiteRtReference, "{model} {tag}");
+            settings().bind(|| insta::assert_snapshot!(format!("{model}_int8_qdq_{tag}"), text));
+        }
+    }
+}

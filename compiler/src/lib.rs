@@ -3,10 +3,12 @@
 //! The pipeline, one module per stage, each handing its own data type to the next:
 //!
 //! ```text
-//! import   ONNX file --(tract: load, type, declutter)--> ir::Graph
+//! import   ONNX file --(tract: load, type, declutter)--> ir::Graph (a QDQ file: its float model,
+//!          plus import::prequantized::FileQuantization)
 //! ir       ir::Graph: a chain of Conv1d / Flatten / Dense layers, channels-last, fused activations
 //! plan     ir::Graph --> plan::Plan (fp32: ping-pong scratch buffers, sizes fixed at compile time)
-//! quantize ir::Graph + recorded scans --(calibrate)--> quantize::QGraph (TFLite int8 scheme)
+//! quantize ir::Graph + recorded scans --(calibrate)--> quantize::QGraph (TFLite int8 scheme), or
+//!          ir::Graph + a QDQ file's own quantization (import::prequantized) --> quantize::QGraph
 //! arena    quantize::QGraph --> arena::ArenaPlan (int8: one arena, offsets fixed at compile time)
 //! report   plan::Plan --> report::Report (per-layer params, MACs, RAM, flash)
 //! codegen  plan::Plan + Report, or arena::ArenaPlan --> codegen::Module (quote -> prettyplease)
@@ -68,6 +70,8 @@ pub enum Int8CompileError {
     #[error(transparent)]
     Int8(#[from] quantize::Int8Error),
     #[error(transparent)]
+    FromFile(#[from] quantize::from_file::FromFileError),
+    #[error(transparent)]
     Codegen(#[from] codegen::CodegenError),
 }
 
@@ -85,6 +89,20 @@ pub fn compile_int8(
     let plan = arena::plan(quantized.graph);
     let module = codegen::int8::generate(&plan, options)?;
     Ok(CompiledInt8 { plan, candidates: quantized.candidates, module })
+}
+
+/// Builds the int8 module of a pre-quantized (QDQ) model from the file's own quantization, with
+/// integer results as `runtime` computes them: quantize (from the file) -> arena plan -> int8 codegen.
+pub fn compile_prequantized(
+    graph: &ir::Graph,
+    file: &import::prequantized::FileQuantization,
+    runtime: quantize::from_file::Runtime,
+    options: &codegen::Options,
+) -> Result<CompiledInt8, Int8CompileError> {
+    let quantized = quantize::from_file::from_file(graph, file, runtime)?;
+    let plan = arena::plan(quantized);
+    let module = codegen::int8::generate(&plan, options)?;
+    Ok(CompiledInt8 { plan, candidates: Vec::new(), module })
 }
 
 /// Runs plan -> report -> codegen on an imported graph.

@@ -275,3 +275,45 @@ pub fn compare(tract: &TractQdq, inputs: &[Vec<i8>], ours: &[Vec<i8>]) -> Result
     }
     Ok(agreement)
 }
+
+/// A pre-quantized QDQ file itself, run in tract: the independent check of a model compiled with
+/// its own scales (tract computes in float between the Q/DQ pairs, so about one step per layer
+/// apart, not bit for bit).
+pub struct TractQdqFile {
+    plan: std::sync::Arc<TypedRunnableModel>,
+    shape: Vec<usize>,
+    int8_input: bool,
+}
+
+/// What the file's output tensor holds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FileOutput {
+    Int8(Vec<i8>),
+    Float(Vec<f32>),
+}
+
+impl TractQdqFile {
+    /// `input_shape`: the file's input shape (batch fixed to 1); `int8_input`: the file takes int8.
+    pub fn load(path: &Path, input_shape: &[usize], int8_input: bool) -> Result<TractQdqFile, QdqError> {
+        let load = || -> TractResult<std::sync::Arc<TypedRunnableModel>> {
+            let fact = if int8_input { i8::fact(input_shape) } else { f32::fact(input_shape) };
+            tract_onnx::onnx().model_for_path(path)?.with_input_fact(0, fact.into())?.into_optimized()?.into_runnable()
+        };
+        let plan = crate::import::guard(load).map_err(|e| QdqError::Load(format!("{}: {e}", path.display())))?;
+        Ok(TractQdqFile { plan, shape: input_shape.to_vec(), int8_input })
+    }
+
+    /// Runs one scan: `quantized` is fed to an int8 input, `float` to a float one.
+    pub fn run(&self, index: usize, quantized: &[i8], float: &[f32]) -> Result<FileOutput, QdqError> {
+        let fail = |reason: String| QdqError::Run { index, reason };
+        let input = if self.int8_input { Tensor::from_shape(&self.shape, quantized) } else { Tensor::from_shape(&self.shape, float) };
+        let outputs = self.plan.run(tvec!(input.map_err(|e| fail(format!("{e:#}")))?.into())).map_err(|e| fail(format!("{e:#}")))?;
+        let output = &outputs[0];
+        if let Ok(view) = output.to_plain_array_view::<i8>() {
+            return Ok(FileOutput::Int8(view.iter().copied().collect()));
+        }
+        let floats = output.cast_to::<f32>().map_err(|e| fail(format!("{e:#}")))?;
+        let view = floats.to_plain_array_view::<f32>().map_err(|e| fail(format!("{e:#}")))?;
+        Ok(FileOutput::Float(view.iter().copied().collect()))
+    }
+}

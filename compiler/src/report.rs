@@ -173,7 +173,13 @@ pub fn int8_summary(plan: &crate::arena::ArenaPlan, candidates: &[crate::quantiz
     use std::fmt::Write as _;
     let graph = &plan.graph;
     let mut out = String::new();
-    let _ = writeln!(out, "int8 (TFLite scheme): calibrated with {} on {} {}", graph.calibration.method.name(), graph.calibration.scans, graph.calibration.source);
+    let _ = match &graph.scales {
+        crate::quantize::ScaleOrigin::Calibrated(c) => writeln!(out, "int8 (TFLite scheme): calibrated with {} on {} {}", c.method.name(), c.scans, c.source),
+        origin => writeln!(out, "int8 (TFLite scheme): {}", origin.describe()),
+    };
+    for (name, rule) in graph.layers.iter().map(|l| (&l.name, l.requantization)).filter(|(_, r)| *r != crate::quantize::Requantization::Gemmlowp) {
+        let _ = writeln!(out, "  {name}: requantized as {}", rule.describe());
+    }
     if candidates.len() > 1 {
         for (i, c) in candidates.iter().enumerate() {
             let _ = writeln!(

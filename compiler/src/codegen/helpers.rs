@@ -109,12 +109,17 @@ pub fn i8_array(values: &[i8], row_len: usize, text: WeightText) -> TokenStream 
 
 /// A flat int32 array initialiser (biases, multipliers, shifts).
 pub fn i32_vector(values: &[i32], text: WeightText) -> TokenStream {
-    let wide: Vec<i64> = values.iter().map(|&v| v as i64).collect();
+    int_vector(&values.iter().map(|&v| v as i64).collect::<Vec<_>>(), 4, text)
+}
+
+/// A flat integer array initialiser of `width`-byte values (the width is only used by the
+/// summary's hash).
+pub fn int_vector(values: &[i64], width: usize, text: WeightText) -> TokenStream {
     if text == WeightText::Summarised {
-        let summary = format!("{} values, sha256 {}", values.len(), int_hash(&wide, 4));
+        let summary = format!("{} values, sha256 {}", values.len(), int_hash(values, width));
         return quote! { elided_weights!(#summary) };
     }
-    let items = wide.iter().map(|&v| int_literal(v));
+    let items = values.iter().map(|&v| int_literal(v));
     quote! { [#(#items),*] }
 }
 

@@ -5,14 +5,15 @@
 //! The module also offers `predict_quantized` (int8 in, int8 out) and, for a tanh output, an
 //! FPU-free Q15 lookup table, for MCUs without a floating-point unit.
 
-use proc_macro2::TokenStream;
+use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-use super::helpers::{f32_literal, i32_vector, i8_array, int_literal, usize_literal};
+use super::helpers::{f32_literal, i32_vector, i8_array, int_literal, int_vector, usize_literal};
 use super::{const_ident, doc_lines, emit_metadata, emit_source_consts, ident, math, CodegenError, Module, Options};
 use crate::arena::{ArenaPlan, ArenaStep};
 use crate::ir::Activation;
-use crate::quantize::{QKind, QLayer};
+use crate::quantize::fixed::{ExactScale, F64_SIGNIFICANT_BITS};
+use crate::quantize::{QKind, QLayer, Requantization, ScaleOrigin};
 
 /// Entries of the output lookup table: one per int8 code.
 pub const INT8_CODES: usize = 256;
@@ -27,8 +28,10 @@ pub fn generate(plan: &ArenaPlan, options: &Options) -> Result<Module, CodegenEr
     let metadata = emit_metadata(&plan.graph.metadata);
     let scratch = emit_scratch();
     let entry = emit_entry_points(plan, &names);
-    let layers = plan.steps.iter().map(|step| emit_layer(&plan.graph.layers[step.layer], step, &names[step.layer], options));
-    let fixed = emit_fixed_point();
+    let layers = plan.steps.iter().map(|step| emit_layer(&plan.graph.layers[step.layer], step, &names[step.layer], options)).collect::<Result<Vec<_>, _>>()?;
+    let uses = |rule: Requantization| plan.graph.layers.iter().any(|l| l.requantization == rule);
+    let fixed = emit_fixed_point(uses(Requantization::Gemmlowp));
+    let exact = uses(Requantization::RoundedDouble).then(emit_exact_f64_rounding);
     let tanh = (plan.graph.output_activation == Activation::Tanh).then(math::emit_tanh);
     let tokens = quote! {
         #header
@@ -38,6 +41,7 @@ pub fn generate(plan: &ArenaPlan, options: &Options) -> Result<Module, CodegenEr
         #entry
         #(#layers)*
         #fixed
+        #exact
         #tanh
     };
     let file: syn::File = syn::parse2(tokens)?;
@@ -77,7 +81,6 @@ fn describe(layer: &QLayer) -> String {
 fn emit_header(plan: &ArenaPlan, names: &[String]) -> TokenStream {
     let graph = &plan.graph;
     let source = &graph.source;
-    let calibration = &graph.calibration;
     let output = graph.output_params();
     let mut lines = vec![
         format!("{} compiled to int8 by tinylidar-compile {}: do not edit by hand.", source.file_name, env!("CARGO_PKG_VERSION")),
@@ -106,10 +109,11 @@ fn emit_header(plan: &ArenaPlan, names: &[String]) -> TokenStream {
             graph.weight_bytes()
         ),
         format!(
-            "- Calibration: {} over {} scans ({}); the output is int8 at scale {:e}, zero point {}, then {} in f32",
-            calibration.method.name(),
-            calibration.scans,
-            calibration.source,
+            "- {}; the output is int8 at scale {:e}, zero point {}, then {} in f32",
+            match &graph.scales {
+                ScaleOrigin::Calibrated(c) => format!("Calibration: {} over {} scans ({})", c.method.name(), c.scans, c.source),
+                origin => format!("Scales: {}", origin.describe()),
+            },
             output.scale,
             output.zero_point,
             graph.output_activation.name()
@@ -122,12 +126,22 @@ fn emit_header(plan: &ArenaPlan, names: &[String]) -> TokenStream {
         "multiplier[c]), max(-shift, 0)))`, where the high multiply rounds to nearest with ties toward +infinity".to_string(),
         "(`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the".to_string(),
         "division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.".to_string(),
+    ];
+    if graph.layers.iter().any(|l| l.requantization == Requantization::RoundedDouble) {
+        lines.extend([
+            String::new(),
+            "Dense layers are requantized as LiteRT's reference FULLY_CONNECTED does it instead:".to_string(),
+            "`y = clamp(zero_point + round(f64(acc) * f64(s_in s_w[c] / s_out)))`, ties away from zero, reproduced".to_string(),
+            "exactly in integers by `requantize_f64` (the factor stored as its f64 mantissa and shift).".to_string(),
+        ]);
+    }
+    lines.extend([
         String::new(),
         "Layers (offsets into the arena):".to_string(),
         String::new(),
         "| layer | op | output scale | zero point | reads | writes | in place |".to_string(),
         "|---|---|---|---|---|---|---|".to_string(),
-    ];
+    ]);
     for (step, name) in plan.steps.iter().zip(names) {
         let layer = &graph.layers[step.layer];
         lines.push(format!(
@@ -190,6 +204,20 @@ fn emit_consts(plan: &ArenaPlan) -> TokenStream {
             static TANH_Q15: [i16; #codes] = [#(#items),*];
         }
     });
+    let activation_table = graph.activation_table().zip(graph.activation_output).map(|(table, quant)| {
+        let items = table.iter().map(|&v| int_literal(v as i64));
+        let codes = usize_literal(INT8_CODES);
+        let (scale, zero) = (f32_literal(quant.scale), int_literal(quant.zero_point as i64));
+        quote! {
+            /// The source model's own int8 quantization of the tanh output:
+            /// `real = ACTIVATION_OUTPUT_SCALE * (q - ACTIVATION_OUTPUT_ZERO_POINT)`.
+            pub const ACTIVATION_OUTPUT_SCALE: f32 = #scale;
+            pub const ACTIVATION_OUTPUT_ZERO_POINT: i32 = #zero;
+            /// The int8 tanh output for every int8 output code (`TANH_INT8[q + 128]`): the table TFLite's
+            /// int8 TANH builds (`LUTPopulateInt8`, f32 arithmetic, rounding half away from zero).
+            static TANH_INT8: [i8; #codes] = [#(#items),*];
+        }
+    });
     quote! {
         #source_consts
         /// Trainable parameters of the float model.
@@ -217,6 +245,7 @@ fn emit_consts(plan: &ArenaPlan) -> TokenStream {
         const INT8_MIN: i32 = i8::MIN as i32;
         const INT8_MAX: i32 = i8::MAX as i32;
         #lut
+        #activation_table
     }
 }
 
@@ -265,6 +294,20 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
             }
         }
     });
+    let int8_output = plan.graph.activation_output.is_some().then(|| {
+        quote! {
+            /// The source model's int8 tanh output (see [`ACTIVATION_OUTPUT_SCALE`]) for
+            /// [`predict_quantized`]'s outputs, by table lookup: what the pre-quantized model's own
+            /// int8 output tensor holds.
+            pub fn output_int8(raw: &[i8; OUTPUT_LEN]) -> [i8; OUTPUT_LEN] {
+                let mut out = [0i8; OUTPUT_LEN];
+                for (y, &q) in out.iter_mut().zip(raw) {
+                    *y = TANH_INT8[(q as i32 - INT8_MIN) as usize];
+                }
+                out
+            }
+        }
+    });
     quote! {
         /// Runs the model on one scan (`[position][channel]` ranges, as the float model takes them)
         /// and returns its [`OUTPUT_LEN`] outputs. Float is used only to quantize the input and to
@@ -302,6 +345,8 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
 
         #q15
 
+        #int8_output
+
         /// The layers in order, on the arena; returns the int8 outputs.
         fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
             #(#calls)*
@@ -312,17 +357,15 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
     }
 }
 
-fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -> TokenStream {
+fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -> Result<TokenStream, CodegenError> {
     let function = ident(name);
-    let [read_at, write_at, weight, bias, multiplier, shift, zero_point, clamp_min, clamp_max, out_channels, row_len] =
-        ["READ_AT", "WRITE_AT", "WEIGHT", "BIAS", "MULTIPLIER", "SHIFT", "OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS", "ROW_LEN"]
-            .map(|what| const_ident(name, what));
+    let [read_at, write_at, weight, bias, zero_point, clamp_min, clamp_max, out_channels, row_len] =
+        ["READ_AT", "WRITE_AT", "WEIGHT", "BIAS", "OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS", "ROW_LEN"].map(|what| const_ident(name, what));
     let channels = layer.kind.out_channels();
     let [read_v, write_v, channels_v, row_v] = [step.reads.offset, step.writes.offset, channels, layer.kind.row_len()].map(usize_literal);
     let weights = i8_array(&layer.weight, layer.kind.row_len(), options.weights);
     let biases = i32_vector(&layer.bias, options.weights);
-    let multipliers = i32_vector(&layer.requant.iter().map(|r| r.multiplier).collect::<Vec<_>>(), options.weights);
-    let shifts = i32_vector(&layer.requant.iter().map(|r| r.shift).collect::<Vec<_>>(), options.weights);
+    let (requant_consts, requantize) = emit_requantization(layer, name, options)?;
     let zero_v = int_literal(layer.output.zero_point as i64);
     let [min_v, max_v] = [layer.clamp.0, layer.clamp.1].map(|v| int_literal(v as i64));
     let clamp_doc = if layer.activation == Activation::Relu { " Output clamp: the fused ReLU (the zero point) and int8's top." } else { " Output clamp: int8's range." };
@@ -335,18 +378,13 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -
         static #weight: [[i8; #row_len]; #out_channels] = #weights;
         /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
         static #bias: [i32; #out_channels] = #biases;
-        /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-        static #multiplier: [i32; #out_channels] = #multipliers;
-        static #shift: [i32; #out_channels] = #shifts;
+        #requant_consts
         const #zero_point: i32 = #zero_v;
         #[doc = #clamp_doc]
         const #clamp_min: i32 = #min_v;
         const #clamp_max: i32 = #max_v;
     };
-    let requantize = quote! {
-        requantize(acc, #multiplier[c], #shift[c], #zero_point, #clamp_min, #clamp_max)
-    };
-    match layer.kind {
+    Ok(match layer.kind {
         QKind::Conv1d { in_len, in_channels, kernel, stride, dilation, .. } => {
             let [in_len_c, in_channels_c, out_len_c, kernel_c, stride_c, dilation_c] =
                 ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
@@ -445,10 +483,53 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -
                 }
             }
         }
-    }
+    })
 }
 
-fn emit_fixed_point() -> TokenStream {
+/// The per-channel requantization constants of one layer and the expression that applies them to
+/// `acc` for output channel `c`.
+fn emit_requantization(layer: &QLayer, name: &str, options: &Options) -> Result<(TokenStream, TokenStream), CodegenError> {
+    let [zero_point, clamp_min, clamp_max, out_channels] = ["OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS"].map(|what| const_ident(name, what));
+    Ok(match layer.requantization {
+        Requantization::Gemmlowp => {
+            let [multiplier, shift] = ["MULTIPLIER", "SHIFT"].map(|what| const_ident(name, what));
+            let multipliers = i32_vector(&layer.requant.iter().map(|r| r.multiplier).collect::<Vec<_>>(), options.weights);
+            let shifts = i32_vector(&layer.requant.iter().map(|r| r.shift).collect::<Vec<_>>(), options.weights);
+            (
+                quote! {
+                    /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+                    static #multiplier: [i32; #out_channels] = #multipliers;
+                    static #shift: [i32; #out_channels] = #shifts;
+                },
+                quote! { requantize(acc, #multiplier[c], #shift[c], #zero_point, #clamp_min, #clamp_max) },
+            )
+        }
+        Requantization::RoundedDouble => {
+            let [mantissa, shift] = ["SCALE_MANTISSA", "SCALE_SHIFT"].map(|what| const_ident(name, what));
+            let mut exact = Vec::with_capacity(layer.requant.len());
+            for c in 0..layer.requant.len() {
+                let scale = layer.effective_scale(c);
+                exact.push(ExactScale::from_f64(scale).ok_or_else(|| CodegenError::Unsupported {
+                    what: format!("layer {}: requantization factor {scale:e} of channel {c} is outside what the exact f64 rounding handles", layer.name),
+                })?);
+            }
+            let mantissas = int_vector(&exact.iter().map(|e| e.mantissa as i64).collect::<Vec<_>>(), 8, options.weights);
+            let shifts = int_vector(&exact.iter().map(|e| e.shift as i64).collect::<Vec<_>>(), 4, options.weights);
+            (
+                quote! {
+                    /// Requantization factors s_in s_w[c] / s_out per output channel as the exact f64
+                    /// values `mantissa * 2^-shift` (see [`requantize_f64`]).
+                    static #mantissa: [u64; #out_channels] = #mantissas;
+                    static #shift: [u32; #out_channels] = #shifts;
+                },
+                quote! { requantize_f64(acc, #mantissa[c], #shift[c], #zero_point, #clamp_min, #clamp_max) },
+            )
+        }
+    })
+}
+
+fn emit_fixed_point(gemmlowp: bool) -> TokenStream {
+    let gemmlowp = gemmlowp.then(emit_gemmlowp);
     quote! {
         /// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
         /// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
@@ -471,6 +552,27 @@ fn emit_fixed_point() -> TokenStream {
             lanes.iter().sum::<i32>() + tail
         }
 
+        #gemmlowp
+
+        /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
+        /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
+        fn round_half_away_from_zero(v: f32) -> i32 {
+            let truncated = v as i32;
+            let fraction = v - truncated as f32;
+            if fraction >= 0.5 {
+                truncated.saturating_add(1)
+            } else if fraction <= -0.5 {
+                truncated.saturating_sub(1)
+            } else {
+                truncated
+            }
+        }
+    }
+}
+
+/// gemmlowp's requantization (TFLite's `MultiplyByQuantizedMultiplier`).
+fn emit_gemmlowp() -> TokenStream {
+    quote! {
         /// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
         #[inline(always)]
         fn requantize(acc: i32, multiplier: i32, shift: i32, zero_point: i32, min: i32, max: i32) -> i8 {
@@ -501,19 +603,39 @@ fn emit_fixed_point() -> TokenStream {
             let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
             (x >> exponent) + if remainder > threshold { 1 } else { 0 }
         }
+    }
+}
 
-        /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
-        /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
-        fn round_half_away_from_zero(v: f32) -> i32 {
-            let truncated = v as i32;
-            let fraction = v - truncated as f32;
-            if fraction >= 0.5 {
-                truncated.saturating_add(1)
-            } else if fraction <= -0.5 {
-                truncated.saturating_sub(1)
+/// LiteRT's reference FULLY_CONNECTED requantization, `round(f64(acc) * scale)`, in integers.
+fn emit_exact_f64_rounding() -> TokenStream {
+    let bits = Literal::u32_unsuffixed(F64_SIGNIFICANT_BITS);
+    quote! {
+        /// Significant bits of an f64, whose product [`requantize_f64`] reproduces.
+        const F64_SIGNIFICANT_BITS: u32 = #bits;
+
+        /// `round(f64(acc) * mantissa * 2^-shift)` plus the zero point, clamped: what LiteRT's reference
+        /// FULLY_CONNECTED computes in f64, done in integers. The exact product (at most 84 bits) is
+        /// rounded to 53 significant bits with ties to even, as the f64 multiply rounds it, then to an
+        /// integer with ties away from zero, as C's `round` does.
+        #[inline(always)]
+        fn requantize_f64(acc: i32, mantissa: u64, shift: u32, zero_point: i32, min: i32, max: i32) -> i8 {
+            let exact = acc.unsigned_abs() as u128 * mantissa as u128;
+            let width = 128 - exact.leading_zeros();
+            let product = if width > F64_SIGNIFICANT_BITS {
+                let dropped = width - F64_SIGNIFICANT_BITS;
+                let half = 1u128 << (dropped - 1);
+                let low = exact & ((1u128 << dropped) - 1);
+                let kept = exact >> dropped;
+                let kept = if low > half || (low == half && kept & 1 == 1) { kept + 1 } else { kept };
+                kept << dropped
             } else {
-                truncated
-            }
+                exact
+            };
+            let magnitude = (product + (1u128 << (shift - 1))) >> shift;
+            // Anything beyond 2^16 clamps the same way; this keeps the sum in i32.
+            let magnitude = if magnitude > 1 << 16 { 1 << 16 } else { magnitude as i32 };
+            let y = if acc < 0 { -magnitude } else { magnitude } + zero_point;
+            (if y < min { min } else if y > max { max } else { y }) as i8
         }
     }
 }

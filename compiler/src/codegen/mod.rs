@@ -44,6 +44,8 @@ impl std::fmt::Debug for Module {
 pub enum CodegenError {
     #[error("generated tokens do not parse as a Rust file ({0}); this is a tinylidar bug, please report it")]
     Parse(#[from] syn::Error),
+    #[error("cannot generate code: {what}")]
+    Unsupported { what: String },
 }
 
 /// Generates the module for `plan`.

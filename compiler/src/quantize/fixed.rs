@@ -51,6 +51,65 @@ impl QuantizedMultiplier {
     }
 }
 
+/// A positive f64 factor held exactly as integers, `value = mantissa * 2^-shift`, so that
+/// `round(f64(acc) * value)` (LiteRT's reference FULLY_CONNECTED) can be reproduced without floating
+/// point: the exact product `acc * mantissa` (at most 31 + 53 bits) is rounded to f64's 53
+/// significant bits, ties to even, as the f64 multiply does, then to an integer, ties away from zero
+/// as C's `round` does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ExactScale {
+    /// The f64's significand, in [2^52, 2^53).
+    pub mantissa: u64,
+    /// Right shift; in [1, 127) for every factor this accepts.
+    pub shift: u32,
+}
+
+/// Significant bits of an f64.
+pub const F64_SIGNIFICANT_BITS: u32 = 53;
+
+impl ExactScale {
+    /// `None` for factors that are not positive normal f64 values in [2^-70, 2^40) (requantization
+    /// factors are far inside).
+    pub fn from_f64(value: f64) -> Option<ExactScale> {
+        if !(value.is_normal() && value > 0.0 && (2f64.powi(-70)..2f64.powi(40)).contains(&value)) {
+            return None;
+        }
+        let bits = value.to_bits();
+        let exponent = ((bits >> 52) & 0x7ff) as i32 - 1075;
+        let mantissa = (bits & ((1u64 << 52) - 1)) | (1u64 << 52);
+        Some(ExactScale { mantissa, shift: (-exponent) as u32 })
+    }
+
+    pub fn to_f64(self) -> f64 {
+        self.mantissa as f64 * 2f64.powi(-(self.shift as i32))
+    }
+
+    /// `round(f64(acc) * self)`, saturated to i32.
+    pub fn apply(self, acc: i32) -> i32 {
+        let exact = acc.unsigned_abs() as u128 * self.mantissa as u128;
+        let rounded = round_to_significant_bits(exact, F64_SIGNIFICANT_BITS);
+        let magnitude = (rounded + (1u128 << (self.shift - 1))) >> self.shift;
+        let magnitude = magnitude.min(i32::MAX as u128) as i32;
+        if acc < 0 { -magnitude } else { magnitude }
+    }
+}
+
+/// `x` rounded to `bits` significant bits, ties to even (IEEE 754 round to nearest).
+fn round_to_significant_bits(x: u128, bits: u32) -> u128 {
+    let width = 128 - x.leading_zeros();
+    if width <= bits {
+        return x;
+    }
+    let dropped = width - bits;
+    let half = 1u128 << (dropped - 1);
+    let low = x & ((1u128 << dropped) - 1);
+    let mut kept = x >> dropped;
+    if low > half || (low == half && kept & 1 == 1) {
+        kept += 1;
+    }
+    kept << dropped
+}
+
 /// `frexp`: `x = mantissa * 2^exponent` with `mantissa` in [0.5, 1) for positive finite `x`.
 fn frexp(x: f64) -> (f64, i32) {
     let mut exponent = x.log2().floor() as i32 + 1;
@@ -117,6 +176,38 @@ mod tests {
         for (x, e, want) in [(5, 1, 3), (-5, 1, -3), (7, 2, 2), (-7, 2, -2), (6, 2, 2), (-6, 2, -2), (4, 2, 1), (123, 0, 123)] {
             assert_eq!(rounding_divide_by_pot(x, e), want, "{x} / 2^{e}");
         }
+    }
+
+    #[test]
+    fn exact_scale_reproduces_the_f64_product_and_round() {
+        // Ties of the final rounding: 3 * 0.5 = 1.5 -> 2, -1.5 -> -2 (away from zero).
+        let half = ExactScale::from_f64(0.5).unwrap();
+        assert_eq!((half.apply(3), half.apply(-3), half.apply(5), half.apply(-5)), (2, -2, 3, -3));
+        // 5 x 0.3: the exact product of 5 and the f64 nearest 0.3 is just below 1.5, but the f64
+        // multiply rounds it to 1.5, which then rounds to 2. Rounding the exact product would give 1:
+        // the 53-bit step is what makes this LiteRT's result.
+        let e = ExactScale::from_f64(0.3).unwrap();
+        assert!((5 * e.mantissa as u128) < (3u128 << (e.shift - 1)), "exactly below 1.5");
+        assert_eq!(5.0 * 0.3, 1.5);
+        assert_eq!((e.apply(5), e.apply(-5)), (2, -2));
+        // Against f64 itself on a sweep of accumulators and real requantization factors.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for _ in 0..200_000 {
+            let acc = (next() >> 32) as u32 as i32 >> (next() % 24);
+            let scale = f64::from_bits(0x3f00_0000_0000_0000 + (next() % 0x0090_0000_0000_0000));
+            let exact = ExactScale::from_f64(scale).unwrap();
+            assert_eq!(exact.to_f64(), scale);
+            let want = (acc as f64 * scale).round().clamp(i32::MIN as f64, i32::MAX as f64) as i32;
+            assert_eq!(exact.apply(acc), want, "acc {acc} x {scale:e}");
+        }
+        assert_eq!(ExactScale::from_f64(0.0), None);
+        assert_eq!(ExactScale::from_f64(f64::NAN), None);
     }
 
     #[test]

@@ -20,6 +20,7 @@
 
 pub mod calibrate;
 pub mod fixed;
+pub mod from_file;
 pub mod reference;
 
 use crate::ir::{Activation, Graph, Op, Shape, Source};
@@ -115,6 +116,37 @@ impl QKind {
     }
 }
 
+/// How an int32 accumulator is scaled to the output's int8 step, `acc * M[c]` with
+/// `M[c] = s_in s_w[c] / s_out`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Requantization {
+    /// The Q31 multiplier and shift with gemmlowp's double rounding (SaturatingRoundingDoublingHighMul,
+    /// then RoundingDivideByPOT): TFLite's CONV_2D, every TensorFlow Lite Micro kernel, and what our
+    /// own quantizer uses everywhere.
+    Gemmlowp,
+    /// `round(f64(acc) * f64(M[c]))`, ties away from zero, with `M[c]` computed in f64: LiteRT's
+    /// reference FULLY_CONNECTED (`OpResolverType.BUILTIN_REF`). The generated code reproduces the
+    /// f64 product exactly in integers.
+    RoundedDouble,
+}
+
+impl Requantization {
+    /// Flash bytes of the constants one output channel needs.
+    pub fn bytes_per_channel(self) -> usize {
+        match self {
+            Requantization::Gemmlowp => 4 + 4,
+            Requantization::RoundedDouble => 8 + 4,
+        }
+    }
+
+    pub fn describe(self) -> &'static str {
+        match self {
+            Requantization::Gemmlowp => "gemmlowp (Q31 multiplier, double rounding)",
+            Requantization::RoundedDouble => "f64 product rounded half away from zero (LiteRT reference FULLY_CONNECTED)",
+        }
+    }
+}
+
 /// One integer layer: `y[t][c] = clamp(z_out + M[c](bias[c] + sum_k x[..] w[c][k]), lo, hi)`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct QLayer {
@@ -129,12 +161,41 @@ pub struct QLayer {
     pub bias: Vec<i32>,
     /// Per output channel requantization `s_in s_w[c] / s_out`.
     pub requant: Vec<QuantizedMultiplier>,
+    /// How `requant` is applied.
+    pub requantization: Requantization,
     pub input: QuantParams,
     pub output: QuantParams,
     /// Output clamp (the fused ReLU, or the full int8 range).
     pub clamp: (i8, i8),
     /// The float activation this layer had. ReLU is the clamp; Tanh is applied after dequantizing.
     pub activation: Activation,
+}
+
+impl QLayer {
+    /// `M[c] = s_in s_w[c] / s_out` in f64, as TFLite computes it before splitting it into a Q31
+    /// multiplier.
+    pub fn effective_scale(&self, channel: usize) -> f64 {
+        self.input.scale as f64 * self.weight_scale[channel] as f64 / self.output.scale as f64
+    }
+}
+
+/// Where a quantized graph's scales came from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ScaleOrigin {
+    /// Our calibration on recorded scans.
+    Calibrated(calibrate::Summary),
+    /// The source file's own (a pre-quantized QDQ model), computed to match `runtime`.
+    File { runtime: from_file::Runtime },
+}
+
+impl ScaleOrigin {
+    /// One line for headers and reports.
+    pub fn describe(&self) -> String {
+        match self {
+            ScaleOrigin::Calibrated(c) => format!("calibrated with {} over {} scans ({})", c.method.name(), c.scans, c.source),
+            ScaleOrigin::File { runtime } => format!("the pre-quantized model's own scales and zero points, integer results as {}", runtime.name()),
+        }
+    }
 }
 
 /// A quantized model: the integer layers in execution order, the input quantization and what the
@@ -149,7 +210,11 @@ pub struct QGraph {
     /// Tanh of the last layer, applied to the dequantized outputs (Identity otherwise).
     pub output_activation: Activation,
     /// How the activation ranges were chosen.
-    pub calibration: calibrate::Summary,
+    pub scales: ScaleOrigin,
+    /// int8 quantization of the final activation's output, when the source model defines one (a
+    /// pre-quantized TFLite model's TANH output, scale 1/128): the module then also offers that int8
+    /// output, by the 256-entry table LiteRT builds.
+    pub activation_output: Option<QuantParams>,
     /// Float parameters and MACs of the source graph (for reports).
     pub params: usize,
     pub macs: usize,
@@ -168,9 +233,29 @@ impl QGraph {
         self.layers.last().map_or(self.input, |l| l.output)
     }
 
-    /// Bytes of int8 weights, int32 biases and the per-channel multipliers and shifts.
+    /// Bytes of int8 weights, int32 biases and the per-channel requantization constants (an i32
+    /// multiplier and shift, or a u64 mantissa and u32 shift), plus the activation output table.
     pub fn weight_bytes(&self) -> usize {
-        self.layers.iter().map(|l| l.weight.len() + 4 * l.bias.len() + 8 * l.requant.len()).sum()
+        let table = if self.activation_output.is_some() { 256 } else { 0 };
+        table + self.layers.iter().map(|l| l.weight.len() + 4 * l.bias.len() + l.requantization.bytes_per_channel() * l.requant.len()).sum::<usize>()
+    }
+
+    /// For a graph whose final activation has its own int8 quantization ([`QGraph::activation_output`]):
+    /// the activation's int8 output for every int8 input code (`table[q + 128]`), built the way
+    /// TFLite's `LUTPopulateInt8` builds its TANH table, in f32:
+    /// `clamp(round(tanh(s_in (q - z_in)) / s_out) + z_out)`, rounding half away from zero.
+    pub fn activation_table(&self) -> Option<[i8; 256]> {
+        let out = self.activation_output?;
+        let input = self.output_params();
+        let inverse_scale = 1.0f32 / out.scale;
+        let mut table = [0i8; 256];
+        for (i, entry) in table.iter_mut().enumerate() {
+            let q = i as i32 - 128;
+            let real = self.output_activation.apply(input.scale * (q - input.zero_point) as f32);
+            let code = (real * inverse_scale).round() as i32 + out.zero_point;
+            *entry = code.clamp(ACTIVATION_MIN, ACTIVATION_MAX) as i8;
+        }
+        Some(table)
     }
 
     /// The float outputs for int8 outputs: dequantize, then the model's final activation.
@@ -238,7 +323,8 @@ pub fn quantize(graph: &Graph, ranges: &Ranges) -> Result<QGraph, QuantizeError>
         input,
         layers,
         output_activation,
-        calibration: ranges.summary.clone(),
+        scales: ScaleOrigin::Calibrated(ranges.summary.clone()),
+        activation_output: None,
         params: graph.params(),
         macs: graph.macs(),
     })
@@ -258,24 +344,49 @@ fn quantize_layer(
     let mut q_weight = Vec::with_capacity(weight.len());
     let mut weight_scale = Vec::with_capacity(channels);
     let mut q_bias = Vec::with_capacity(channels);
-    let mut requant = Vec::with_capacity(channels);
     for c in 0..channels {
         let row = &weight[c * row_len..(c + 1) * row_len];
         let max_abs = row.iter().fold(0.0f32, |m, w| m.max(w.abs()));
         // An all-zero channel: any scale represents it; 1 keeps the multiplier finite.
         let s_w = if max_abs > 0.0 { max_abs / WEIGHT_MAX as f32 } else { 1.0 };
-        let q_row: Vec<i8> = row.iter().map(|w| ((w / s_w).round() as i32).clamp(-WEIGHT_MAX, WEIGHT_MAX) as i8).collect();
+        q_weight.extend(row.iter().map(|w| ((w / s_w).round() as i32).clamp(-WEIGHT_MAX, WEIGHT_MAX) as i8));
         let bias_scale = input.scale as f64 * s_w as f64;
         let b = (bias[c] as f64 / bias_scale).round();
-        let zero_point_term = input.zero_point as i64 * q_row.iter().map(|&w| w as i64).sum::<i64>();
-        let folded = b - zero_point_term as f64;
-        if !(folded.abs() < i32::MAX as f64 / 2.0) {
+        if !(b.abs() < i32::MAX as f64 / 2.0) {
             return Err(QuantizeError::BiasOverflow { layer: name.to_string(), channel: c, value: bias[c] as f64, scale: bias_scale });
         }
-        q_bias.push(folded as i32);
-        requant.push(QuantizedMultiplier::from_real(bias_scale / output.scale as f64));
+        q_bias.push(b as i64);
         weight_scale.push(s_w);
-        q_weight.extend(q_row);
+    }
+    assemble(name, kind, q_weight, weight_scale, &q_bias, activation, input, output, Requantization::Gemmlowp)
+}
+
+/// A layer from its int8 weights, weight scales and int32 biases (at `s_in s_w[c]`): folds the input
+/// zero point into the bias, derives the requantization and the clamp.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn assemble(
+    name: &str,
+    kind: QKind,
+    weight: Vec<i8>,
+    weight_scale: Vec<f32>,
+    bias: &[i64],
+    activation: Activation,
+    input: QuantParams,
+    output: QuantParams,
+    requantization: Requantization,
+) -> Result<QLayer, QuantizeError> {
+    let row_len = kind.row_len();
+    let mut folded_bias = Vec::with_capacity(bias.len());
+    let mut requant = Vec::with_capacity(bias.len());
+    for (c, (&b, &s_w)) in bias.iter().zip(&weight_scale).enumerate() {
+        let zero_point_term = input.zero_point as i64 * weight[c * row_len..(c + 1) * row_len].iter().map(|&w| w as i64).sum::<i64>();
+        let folded = b - zero_point_term;
+        let bias_scale = input.scale as f64 * s_w as f64;
+        let Ok(folded) = i32::try_from(folded) else {
+            return Err(QuantizeError::BiasOverflow { layer: name.to_string(), channel: c, value: b as f64 * bias_scale, scale: bias_scale });
+        };
+        folded_bias.push(folded);
+        requant.push(QuantizedMultiplier::from_real(bias_scale / output.scale as f64));
     }
     let lo = match activation {
         Activation::Relu => output.zero_point.max(ACTIVATION_MIN),
@@ -284,10 +395,11 @@ fn quantize_layer(
     Ok(QLayer {
         name: name.to_string(),
         kind,
-        weight: q_weight,
+        weight,
         weight_scale,
-        bias: q_bias,
+        bias: folded_bias,
         requant,
+        requantization,
         input,
         output,
         clamp: (lo as i8, ACTIVATION_MAX as i8),

@@ -2,7 +2,7 @@
 //! written independently of the code generator. The generated module must agree with it bit for
 //! bit on every scan.
 
-use super::{QGraph, QKind, QLayer};
+use super::{QGraph, QKind, QLayer, Requantization};
 
 /// Quantizes a float model input with the graph's input parameters.
 pub fn quantize_input(graph: &QGraph, input: &[f32]) -> Vec<i8> {
@@ -35,9 +35,20 @@ pub fn run_layers(graph: &QGraph, input: &[i8]) -> Vec<Vec<i8>> {
     outputs
 }
 
+/// The int8 output of the final activation for int8 outputs, when the graph defines one (see
+/// [`QGraph::activation_table`]).
+pub fn activation_output(graph: &QGraph, raw: &[i8]) -> Option<Vec<i8>> {
+    let table = graph.activation_table()?;
+    Some(raw.iter().map(|&q| table[(q as i32 + 128) as usize]).collect())
+}
+
 fn requantize(layer: &QLayer, channel: usize, acc: i32) -> i8 {
-    let scaled = layer.requant[channel].apply(acc) + layer.output.zero_point;
-    scaled.clamp(layer.clamp.0 as i32, layer.clamp.1 as i32) as i8
+    let scaled = match layer.requantization {
+        Requantization::Gemmlowp => layer.requant[channel].apply(acc) as i64,
+        // Plain f64, as LiteRT computes it (the generated code does this in integers).
+        Requantization::RoundedDouble => (acc as f64 * layer.effective_scale(channel)).round() as i64,
+    };
+    (scaled + layer.output.zero_point as i64).clamp(layer.clamp.0 as i64, layer.clamp.1 as i64) as i8
 }
 
 fn run_layer(layer: &QLayer, x: &[i8]) -> Vec<i8> {

@@ -32,6 +32,8 @@ use tract_onnx::tract_core::ops::konst::Const;
 use tract_onnx::tract_core::ops::nn::DataFormat;
 use tract_onnx::tract_core::ops::source::TypedSource;
 
+pub mod prequantized;
+
 use crate::codegen::helpers::hex;
 use crate::ir::{conv_out_len, Activation, Conv1d, Dense, Graph, Node, Op, Shape, Source};
 
@@ -74,15 +76,33 @@ pub enum ImportError {
     Unsupported { path: PathBuf, problems: Vec<Unsupported> },
 }
 
-/// Reads and lowers an ONNX file.
+/// An imported model: the float graph, and for a pre-quantized (QDQ) file its own quantization.
+#[derive(Debug, Clone)]
+pub struct Imported {
+    pub graph: Graph,
+    /// `Some` for a QDQ file: `graph` is then the float model its quantization was made for.
+    pub quantization: Option<prequantized::FileQuantization>,
+}
+
+/// Reads and lowers an ONNX file (a QDQ file lowers to the float model behind it).
 pub fn import_path(path: &Path) -> Result<Graph, ImportError> {
+    import(path).map(|imported| imported.graph)
+}
+
+/// Reads and lowers an ONNX file, keeping a QDQ file's quantization.
+pub fn import(path: &Path) -> Result<Imported, ImportError> {
     let bytes = std::fs::read(path).map_err(|source| ImportError::Read { path: path.to_path_buf(), source })?;
     let file_name = path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
-    import_bytes(&bytes, &file_name, path)
+    import_model(&bytes, &file_name, path)
 }
 
 /// Lowers ONNX bytes; `file_name` is recorded in the graph, `path` used in messages.
 pub fn import_bytes(bytes: &[u8], file_name: &str, path: &Path) -> Result<Graph, ImportError> {
+    import_model(bytes, file_name, path).map(|imported| imported.graph)
+}
+
+/// Lowers ONNX bytes, keeping a QDQ file's quantization.
+pub fn import_model(bytes: &[u8], file_name: &str, path: &Path) -> Result<Imported, ImportError> {
     let path_buf = path.to_path_buf();
     let not_onnx = |reason: String| ImportError::NotOnnx { path: path_buf.clone(), reason };
     if bytes.is_empty() {
@@ -91,6 +111,14 @@ pub fn import_bytes(bytes: &[u8], file_name: &str, path: &Path) -> Result<Graph,
     let onnx = tract_onnx::onnx();
     let proto = guard(|| onnx.proto_model_for_read(&mut &bytes[..]))
         .map_err(|reason| not_onnx(format!("it does not decode as an ONNX protobuf ({reason})")))?;
+    let graph_proto = proto.graph.as_ref().ok_or_else(|| not_onnx("it has no graph".into()))?;
+    let (proto, quantization) = if prequantized::is_qdq(graph_proto) {
+        let (float, quantization) = prequantized::split(&proto)
+            .map_err(|reason| ImportError::Input { path: path_buf.clone(), reason: format!("pre-quantized (QDQ) model: {reason}") })?;
+        (float, Some(quantization))
+    } else {
+        (proto, None)
+    };
     let graph_proto = proto.graph.as_ref().ok_or_else(|| not_onnx("it has no graph".into()))?;
     if graph_proto.node.is_empty() {
         return Err(ImportError::Input { path: path_buf.clone(), reason: "the graph has no nodes".into() });
@@ -129,7 +157,7 @@ pub fn import_bytes(bytes: &[u8], file_name: &str, path: &Path) -> Result<Graph,
     let graph = Lowering::new(&typed).run(source).map_err(|problems| ImportError::Unsupported { path: path_buf.clone(), problems })?;
     let graph = graph.with_metadata_overrides(&[]).map_err(|source| ImportError::Metadata { path: path_buf.clone(), source })?;
     graph.validate().map_err(|reason| ImportError::Input { path: path_buf, reason: format!("internal check failed after import: {reason}") })?;
-    Ok(graph)
+    Ok(Imported { graph, quantization })
 }
 
 /// Runs a tract call, turning both its errors and any panic inside it into a message: malformed

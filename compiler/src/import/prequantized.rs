@@ -1,0 +1,438 @@
+//! Pre-quantized models: a QDQ ONNX file (float ops between QuantizeLinear / DequantizeLinear, as
+//! tf2onnx writes for an int8 .tflite and onnxruntime's `quantize_static` writes) is split into
+//!
+//! - the float model the quantization was made for (int8 weight and bias initializers replaced by
+//!   their dequantized values, activation Q/DQ pairs removed), which the ordinary importer lowers
+//!   into our IR, and
+//! - [`FileQuantization`]: the file's own scales and zero points, and its exact integer weights and
+//!   biases, per computing layer in execution order. The quantize stage builds the integer model
+//!   from these instead of calibrating.
+//!
+//! Only what an int8 TFLite-style model needs is accepted: int8 symmetric weights (per tensor or per
+//! output channel), int32 biases with zero point 0, int8 (or uint8) activations with one scale per
+//! tensor, layout ops (Reshape, Transpose, ...) allowed between a QuantizeLinear and its
+//! DequantizeLinear. Anything else is an error naming the tensor or node.
+
+use std::collections::HashMap;
+
+use tract_onnx::pb;
+use tract_onnx::pb::tensor_proto::DataType;
+
+/// Scale and zero point of one int8 tensor, as the file gives them (uint8 zero points are shifted
+/// by -128, the same real values on int8 codes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TensorQuant {
+    pub scale: f32,
+    pub zero_point: i32,
+}
+
+/// The file's quantization of one computing node (Conv, Gemm or MatMul).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LayerQuant {
+    /// ONNX node name (or its output tensor's, for unnamed nodes).
+    pub node: String,
+    /// One weight scale per output channel (a per-tensor scale is repeated).
+    pub weight_scales: Vec<f32>,
+    /// The int8 weights in the file's own layout (for the on-grid check).
+    pub weight_count: usize,
+    /// int32 bias values and their scales per output channel; `None` without a bias.
+    pub bias: Option<(Vec<i32>, Vec<f32>)>,
+    pub input: TensorQuant,
+    /// The quantization after this node's bias and ReLU.
+    pub output: TensorQuant,
+}
+
+/// What a QDQ file says about its quantization.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileQuantization {
+    pub input: TensorQuant,
+    /// Whether the file's input tensor itself is int8 (tf2onnx from a .tflite) rather than float
+    /// followed by a QuantizeLinear.
+    pub int8_input: bool,
+    pub layers: Vec<LayerQuant>,
+    /// Quantization of the final activation's output (a TFLite TANH's int8 output), if the file
+    /// quantizes it.
+    pub output: Option<TensorQuant>,
+}
+
+/// ONNX ops that only move int8 values around: allowed between a QuantizeLinear and its
+/// DequantizeLinear.
+const LAYOUT_OPS: &[&str] = &["Reshape", "Transpose", "Squeeze", "Unsqueeze", "Flatten", "Identity"];
+/// ONNX ops whose weights the file must quantize.
+const COMPUTING_OPS: &[&str] = &["Conv", "Gemm", "MatMul"];
+
+/// Whether the graph holds any QuantizeLinear / DequantizeLinear node.
+pub fn is_qdq(graph: &pb::GraphProto) -> bool {
+    graph.node.iter().any(|n| matches!(n.op_type.as_str(), "QuantizeLinear" | "DequantizeLinear"))
+}
+
+/// An integer or float initializer's values.
+#[derive(Debug, Clone)]
+struct Constant {
+    data_type: i32,
+    dims: Vec<i64>,
+    ints: Vec<i64>,
+    floats: Vec<f32>,
+}
+
+fn decode(tensor: &pb::TensorProto) -> Result<Constant, String> {
+    let name = &tensor.name;
+    let count: usize = tensor.dims.iter().map(|&d| d.max(0) as usize).product();
+    let raw = &tensor.raw_data;
+    let (mut ints, mut floats) = (Vec::new(), Vec::new());
+    let dt = tensor.data_type;
+    let bad_raw = |width: usize| format!("initializer `{name}` has {} raw bytes for {count} values of {width} bytes", raw.len());
+    if dt == DataType::Float as i32 {
+        floats = if raw.is_empty() {
+            tensor.float_data.clone()
+        } else {
+            if raw.len() != 4 * count {
+                return Err(bad_raw(4));
+            }
+            raw.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect()
+        };
+    } else if dt == DataType::Int8 as i32 || dt == DataType::Uint8 as i32 {
+        ints = if raw.is_empty() {
+            tensor.int32_data.iter().map(|&v| v as i64).collect()
+        } else {
+            if raw.len() != count {
+                return Err(bad_raw(1));
+            }
+            raw.iter().map(|&b| if dt == DataType::Int8 as i32 { b as i8 as i64 } else { b as i64 }).collect()
+        };
+    } else if dt == DataType::Int32 as i32 {
+        ints = if raw.is_empty() {
+            tensor.int32_data.iter().map(|&v| v as i64).collect()
+        } else {
+            if raw.len() != 4 * count {
+                return Err(bad_raw(4));
+            }
+            raw.chunks_exact(4).map(|b| i32::from_le_bytes([b[0], b[1], b[2], b[3]]) as i64).collect()
+        };
+    } else if dt == DataType::Int64 as i32 {
+        ints = if raw.is_empty() {
+            tensor.int64_data.clone()
+        } else {
+            if raw.len() != 8 * count {
+                return Err(bad_raw(8));
+            }
+            raw.chunks_exact(8).map(|b| i64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]])).collect()
+        };
+    } else {
+        return Err(format!("initializer `{name}` has ONNX data type {dt}, not float32, int8, uint8, int32 or int64"));
+    }
+    let found = ints.len().max(floats.len());
+    if found != count {
+        return Err(format!("initializer `{name}` holds {found} values for shape {:?}", tensor.dims));
+    }
+    Ok(Constant { data_type: dt, dims: tensor.dims.clone(), ints, floats })
+}
+
+fn float_initializer(name: &str, dims: &[i64], values: Vec<f32>) -> pb::TensorProto {
+    pb::TensorProto { name: name.to_string(), dims: dims.to_vec(), data_type: DataType::Float as i32, float_data: values, ..Default::default() }
+}
+
+fn attribute_int(node: &pb::NodeProto, name: &str) -> Option<i64> {
+    node.attribute.iter().find(|a| a.name == name).map(|a| a.i)
+}
+
+/// A Q/DQ node's scale(s) and zero point(s), zero points shifted onto int8 codes.
+struct Params {
+    scales: Vec<f32>,
+    zero_points: Vec<i64>,
+}
+
+struct Rewriter {
+    constants: HashMap<String, Constant>,
+    /// Tensor -> the tensor it is now an alias of (removed Q/DQ nodes pass values through).
+    alias: HashMap<String, String>,
+}
+
+impl Rewriter {
+    fn resolve<'a>(&'a self, mut name: &'a str) -> &'a str {
+        while let Some(next) = self.alias.get(name) {
+            name = next;
+        }
+        name
+    }
+
+    fn node_label(node: &pb::NodeProto) -> String {
+        if node.name.is_empty() { node.output.first().cloned().unwrap_or_default() } else { node.name.clone() }
+    }
+
+    /// `activation`: the node (de)quantizes an activation, whose default zero point type is uint8.
+    fn params(&self, node: &pb::NodeProto, activation: bool) -> Result<Params, String> {
+        let label = Self::node_label(node);
+        let scale = node.input.get(1).and_then(|n| self.constants.get(n)).ok_or_else(|| format!("{} `{label}`: its scale is not a constant", node.op_type))?;
+        if scale.floats.is_empty() || scale.floats.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+            return Err(format!("{} `{label}`: scales must be positive finite float32 values, found {:?}", node.op_type, &scale.floats[..scale.floats.len().min(4)]));
+        }
+        let zero_points = match node.input.get(2).filter(|n| !n.is_empty()) {
+            // ONNX's default zero point is 0 of the tensor's type: uint8 for activations (code
+            // -128 on int8), the integer type itself for constants.
+            None if activation => vec![-128; scale.floats.len()],
+            None => vec![0; scale.floats.len()],
+            Some(name) => {
+                let zp = self.constants.get(name).ok_or_else(|| format!("{} `{label}`: its zero point is not a constant", node.op_type))?;
+                let unsigned = zp.data_type == DataType::Uint8 as i32;
+                if !(unsigned || zp.data_type == DataType::Int8 as i32 || zp.data_type == DataType::Int32 as i32) {
+                    return Err(format!("{} `{label}`: zero point type {} is not int8, uint8 or int32", node.op_type, zp.data_type));
+                }
+                zp.ints.iter().map(|&z| if unsigned { z - 128 } else { z }).collect()
+            }
+        };
+        if zero_points.len() != scale.floats.len() {
+            return Err(format!("{} `{label}`: {} scales but {} zero points", node.op_type, scale.floats.len(), zero_points.len()));
+        }
+        Ok(Params { scales: scale.floats.clone(), zero_points })
+    }
+}
+
+fn per_tensor(params: &Params, what: &str) -> Result<TensorQuant, String> {
+    match (params.scales.as_slice(), params.zero_points.as_slice()) {
+        ([scale], [zero_point]) if (-128..=127).contains(zero_point) => Ok(TensorQuant { scale: *scale, zero_point: *zero_point as i32 }),
+        ([_], [zero_point]) => Err(format!("{what}: zero point {zero_point} is outside int8")),
+        (scales, _) => Err(format!("{what}: {} scales; activations must have one scale per tensor", scales.len())),
+    }
+}
+
+/// Splits a QDQ model into its float model and the file's quantization.
+pub fn split(proto: &pb::ModelProto) -> Result<(pb::ModelProto, FileQuantization), String> {
+    let graph = proto.graph.as_ref().ok_or("the model has no graph")?;
+    let mut rewriter = Rewriter { constants: HashMap::new(), alias: HashMap::new() };
+    for tensor in &graph.initializer {
+        rewriter.constants.insert(tensor.name.clone(), decode(tensor)?);
+    }
+    for node in graph.node.iter().filter(|n| n.op_type == "Constant") {
+        if let (Some(out), Some(value)) = (node.output.first(), node.attribute.iter().find(|a| a.name == "value").and_then(|a| a.t.as_ref())) {
+            let mut value = value.clone();
+            value.name = out.clone();
+            rewriter.constants.insert(out.clone(), decode(&value)?);
+        }
+    }
+
+    // Pass 1: weights and biases (DequantizeLinear of a constant) become float initializers; the
+    // integers are kept for the quantize stage.
+    let mut dequantized: HashMap<String, (Constant, Params, i64)> = HashMap::new();
+    let mut new_initializers = Vec::new();
+    let mut activation_q: HashMap<String, TensorQuant> = HashMap::new();
+    let mut activation_dq: Vec<(String, TensorQuant, String)> = Vec::new();
+    let mut kept_nodes = Vec::new();
+    for node in &graph.node {
+        let label = Rewriter::node_label(node);
+        match node.op_type.as_str() {
+            "DequantizeLinear" if node.input.first().is_some_and(|x| rewriter.constants.contains_key(x)) => {
+                let values = rewriter.constants[&node.input[0]].clone();
+                let params = rewriter.params(node, false)?;
+                let rank = values.dims.len() as i64;
+                let axis = attribute_int(node, "axis").unwrap_or(1);
+                let axis = if axis < 0 { axis + rank } else { axis };
+                let floats = dequantize(&values, &params, axis).map_err(|e| format!("DequantizeLinear `{label}`: {e}"))?;
+                new_initializers.push(float_initializer(&node.output[0], &values.dims, floats));
+                dequantized.insert(node.output[0].clone(), (values, params, axis));
+            }
+            "QuantizeLinear" => {
+                let params = rewriter.params(node, true)?;
+                let (input, output) = (node.input[0].clone(), node.output[0].clone());
+                let quant = per_tensor(&params, &format!("QuantizeLinear `{label}`"))?;
+                activation_q.insert(input.clone(), quant);
+                rewriter.alias.insert(output, input);
+            }
+            "DequantizeLinear" => {
+                let params = rewriter.params(node, true)?;
+                let quant = per_tensor(&params, &format!("DequantizeLinear `{label}`"))?;
+                activation_dq.push((node.input[0].clone(), quant, label));
+                rewriter.alias.insert(node.output[0].clone(), node.input[0].clone());
+            }
+            "Constant" => {}
+            _ => kept_nodes.push(node.clone()),
+        }
+    }
+    for node in &mut kept_nodes {
+        for input in &mut node.input {
+            *input = rewriter.resolve(input).to_string();
+        }
+    }
+    let producer: HashMap<&str, &pb::NodeProto> = kept_nodes.iter().flat_map(|n| n.output.iter().map(move |o| (o.as_str(), n))).collect();
+    let consumers = |tensor: &str| -> Vec<&pb::NodeProto> { kept_nodes.iter().filter(|n| n.input.iter().any(|i| i == tensor)).collect() };
+
+    // The graph input (float, or int8 as tf2onnx leaves a .tflite's).
+    let initializer_names: std::collections::HashSet<&str> = graph.initializer.iter().map(|i| i.name.as_str()).collect();
+    let inputs: Vec<&pb::ValueInfoProto> = graph.input.iter().filter(|i| !initializer_names.contains(i.name.as_str())).collect();
+    let [input] = inputs.as_slice() else {
+        return Err(format!("the model must have exactly one input (a scan), it has {}", inputs.len()));
+    };
+    let input_elem = match input.r#type.as_ref().and_then(|t| t.value.as_ref()) {
+        Some(pb::type_proto::Value::TensorType(t)) => t.elem_type,
+        _ => return Err(format!("input `{}` is not a tensor", input.name)),
+    };
+    let int8_input = input_elem == DataType::Int8 as i32 || input_elem == DataType::Uint8 as i32;
+
+    // Where an int8 value came from: back through layout ops to a QuantizeLinear's input or the
+    // graph input.
+    let origin = |tensor: &str| -> String {
+        let mut tensor = tensor.to_string();
+        while let Some(node) = producer.get(tensor.as_str()).filter(|n| LAYOUT_OPS.contains(&n.op_type.as_str())) {
+            tensor = node.input[0].clone();
+        }
+        tensor
+    };
+    // Every DequantizeLinear of an activation must read back what its QuantizeLinear wrote.
+    let mut tensor_quant: HashMap<String, TensorQuant> = activation_q.clone();
+    for (tensor, quant, label) in &activation_dq {
+        let resolved = rewriter.resolve(tensor).to_string();
+        let from = origin(&resolved);
+        match tensor_quant.get(&from) {
+            Some(q) if q == quant => {}
+            Some(q) => {
+                return Err(format!(
+                    "DequantizeLinear `{label}` reads tensor `{from}` with scale {:e} / zero point {}, but it was quantized with {:e} / {}: requantizing between layers is not supported",
+                    quant.scale, quant.zero_point, q.scale, q.zero_point
+                ))
+            }
+            None if from == input.name && int8_input => {
+                tensor_quant.insert(from, *quant);
+            }
+            None => return Err(format!("DequantizeLinear `{label}` reads `{from}`, which no QuantizeLinear produced")),
+        }
+    }
+    let input_quant = *tensor_quant.get(&input.name).ok_or_else(|| format!("input `{}` is never quantized (no QuantizeLinear / DequantizeLinear on it)", input.name))?;
+
+    // Per computing node: weights, bias, input and output quantization.
+    let mut layers = Vec::new();
+    for node in kept_nodes.iter().filter(|n| COMPUTING_OPS.contains(&n.op_type.as_str())) {
+        let label = Rewriter::node_label(node);
+        let weight_name = node.input.get(1).ok_or_else(|| format!("{} `{label}` has no weight input", node.op_type))?;
+        let (weights, weight_params, axis) = dequantized
+            .get(weight_name)
+            .ok_or_else(|| format!("{} `{label}`: weight `{weight_name}` is not a DequantizeLinear of an int8 initializer; the file is not fully quantized", node.op_type))?;
+        if weights.data_type != DataType::Int8 as i32 {
+            return Err(format!("{} `{label}`: weights `{weight_name}` must be int8 (ONNX type 3), found type {}", node.op_type, weights.data_type));
+        }
+        if weight_params.zero_points.iter().any(|&z| z != 0) {
+            return Err(format!("{} `{label}`: weights `{weight_name}` have non-zero zero points; only symmetric int8 weights are supported", node.op_type));
+        }
+        let channel_axis = match node.op_type.as_str() {
+            "Conv" => 0,
+            "Gemm" if attribute_int(node, "transB").unwrap_or(0) != 0 => 0,
+            _ => weights.dims.len() as i64 - 1,
+        };
+        let out_channels = weights.dims[channel_axis as usize] as usize;
+        let weight_scales = match weight_params.scales.as_slice() {
+            [single] => vec![*single; out_channels],
+            scales if scales.len() == out_channels && *axis == channel_axis => scales.to_vec(),
+            scales => {
+                return Err(format!(
+                    "{} `{label}`: {} weight scales on axis {axis}; expected one per tensor or one per output channel (axis {channel_axis}, {out_channels} channels)",
+                    node.op_type,
+                    scales.len()
+                ))
+            }
+        };
+        let bias_name = match node.op_type.as_str() {
+            "MatMul" => {
+                let users = consumers(&node.output[0]);
+                match users.as_slice() {
+                    [add] if add.op_type == "Add" => add.input.iter().find(|i| **i != node.output[0]).cloned(),
+                    _ => None,
+                }
+            }
+            _ => node.input.get(2).filter(|n| !n.is_empty()).cloned(),
+        };
+        let bias = match bias_name {
+            None => None,
+            Some(name) => {
+                let (values, params, _) = dequantized
+                    .get(&name)
+                    .ok_or_else(|| format!("{} `{label}`: bias `{name}` is not a DequantizeLinear of an int32 initializer", node.op_type))?;
+                if values.data_type != DataType::Int32 as i32 || params.zero_points.iter().any(|&z| z != 0) {
+                    return Err(format!("{} `{label}`: bias `{name}` must be int32 with zero point 0", node.op_type));
+                }
+                let scales = if params.scales.len() == 1 { vec![params.scales[0]; out_channels] } else { params.scales.clone() };
+                if values.ints.len() != out_channels || scales.len() != out_channels {
+                    return Err(format!("{} `{label}`: bias `{name}` has {} values for {out_channels} output channels", node.op_type, values.ints.len()));
+                }
+                Some((values.ints.iter().map(|&v| v as i32).collect(), scales))
+            }
+        };
+        let data = origin(&node.input[0]);
+        let input = *tensor_quant.get(&data).ok_or_else(|| format!("{} `{label}`: its input `{data}` is not quantized", node.op_type))?;
+        // Forward through the fused bias Add and ReLU to the tensor the file quantizes.
+        let mut tensor = node.output[0].clone();
+        let output = loop {
+            if let Some(q) = activation_q.get(&tensor) {
+                break *q;
+            }
+            let users = consumers(&tensor);
+            match users.as_slice() {
+                [next] if matches!(next.op_type.as_str(), "Add" | "Relu") => tensor = next.output[0].clone(),
+                _ => return Err(format!("{} `{label}`: its output `{tensor}` is not quantized (no QuantizeLinear after its bias and ReLU)", node.op_type)),
+            }
+        };
+        layers.push(LayerQuant { node: label, weight_scales, weight_count: weights.ints.len(), bias, input, output });
+    }
+    if layers.is_empty() {
+        return Err("the QDQ model has no Conv, Gemm or MatMul node".into());
+    }
+
+    // The float model: same nodes minus Q/DQ, dequantized initializers, float input and output.
+    let used: std::collections::HashSet<&str> = kept_nodes.iter().flat_map(|n| n.input.iter().map(|s| s.as_str())).collect();
+    let mut float_graph = graph.clone();
+    float_graph.node = kept_nodes.clone();
+    float_graph.initializer = graph
+        .initializer
+        .iter()
+        .filter(|i| used.contains(i.name.as_str()) && !dequantized.contains_key(&i.name))
+        .cloned()
+        .chain(new_initializers.into_iter().filter(|i| used.contains(i.name.as_str())))
+        .collect();
+    for value in float_graph.input.iter_mut().filter(|v| v.name == input.name) {
+        set_float(value);
+    }
+    let mut output_quant = None;
+    for value in &mut float_graph.output {
+        let resolved = rewriter.resolve(&value.name).to_string();
+        if resolved != value.name {
+            output_quant = activation_q.get(&resolved).copied();
+            value.name = resolved;
+        }
+        set_float(value);
+    }
+    // The last layer's own output quantization is in `layers`; a separate output quantization only
+    // exists after a final activation (tanh).
+    if output_quant == layers.last().map(|l| l.output) {
+        output_quant = None;
+    }
+    let mut float_model = proto.clone();
+    float_model.graph = Some(float_graph);
+    Ok((float_model, FileQuantization { input: input_quant, int8_input, layers, output: output_quant }))
+}
+
+fn set_float(value: &mut pb::ValueInfoProto) {
+    if let Some(pb::type_proto::Value::TensorType(t)) = value.r#type.as_mut().and_then(|t| t.value.as_mut()) {
+        t.elem_type = DataType::Float as i32;
+    }
+}
+
+/// `scale[c] * (q - zero_point[c])` along `axis` (one scale: per tensor).
+fn dequantize(values: &Constant, params: &Params, axis: i64) -> Result<Vec<f32>, String> {
+    if params.scales.len() == 1 {
+        let (s, z) = (params.scales[0], params.zero_points[0] as f64);
+        return Ok(values.ints.iter().map(|&q| (s as f64 * (q as f64 - z)) as f32).collect());
+    }
+    let dims: Vec<usize> = values.dims.iter().map(|&d| d as usize).collect();
+    let axis = usize::try_from(axis).ok().filter(|a| *a < dims.len()).ok_or_else(|| format!("axis {axis} is outside a rank-{} tensor", dims.len()))?;
+    if dims[axis] != params.scales.len() {
+        return Err(format!("{} scales for {} entries along axis {axis}", params.scales.len(), dims[axis]));
+    }
+    let inner: usize = dims[axis + 1..].iter().product();
+    Ok(values
+        .ints
+        .iter()
+        .enumerate()
+        .map(|(i, &q)| {
+            let c = (i / inner) % dims[axis];
+            (params.scales[c] as f64 * (q as f64 - params.zero_points[c] as f64)) as f32
+        })
+        .collect())
+}

@@ -1,0 +1,148 @@
+//! Pre-quantized models (issue 5, item 6): the QDQ fixtures in `models/quantized` (tf2onnx from the
+//! TFLite converter's int8 .tflite) compiled with their own scales reproduce TFLite's runtimes bit
+//! for bit. The references are LiteRT's and TensorFlow Lite Micro's own outputs on the recorded
+//! scans, stored by `models/quantized/tflite_int8.py` (`_litert_ref.bin`, `_tflm_ref.bin`), and the
+//! per-layer constants TFLite itself derived (`_params.json`).
+
+use std::path::{Path, PathBuf};
+
+use tinylidar::{models, PrequantizedModel};
+use tinylidar_compile::import::import;
+use tinylidar_compile::quantize::from_file::{from_file, Runtime};
+use tinylidar_compile::quantize::{reference, QGraph, Requantization};
+
+const FIXTURES: [&str; 4] = ["mlp256_s", "tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s"];
+
+fn quantized_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("models/quantized")
+}
+
+/// One runtime's stored results: per recorded scan the int8 input it was fed, its int8 output and
+/// the int8 input of its TANH (format in models/quantized/README.md).
+struct RuntimeReference {
+    rows: Vec<(Vec<i8>, Vec<i8>, Vec<i8>)>,
+    input_scale: f32,
+    input_zero_point: i32,
+}
+
+fn read_reference(path: &Path) -> RuntimeReference {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert_eq!(&bytes[..8], b"TLI8REF\0", "{}: magic", path.display());
+    let word = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap());
+    assert_eq!(word(8), 1, "{}: version", path.display());
+    let (n, in_len, out_len, pre_len) = (word(12) as usize, word(16) as usize, word(20) as usize, word(24) as usize);
+    let row = in_len + out_len + pre_len;
+    assert_eq!(bytes.len(), 84 + n * row, "{}: size", path.display());
+    assert!(pre_len > 0, "{}: the pre-TANH values are recorded", path.display());
+    let ints = |from: usize, len: usize| bytes[from..from + len].iter().map(|&b| b as i8).collect::<Vec<_>>();
+    let rows = (0..n)
+        .map(|r| {
+            let at = 84 + r * row;
+            (ints(at, in_len), ints(at + in_len, out_len), ints(at + in_len + out_len, pre_len))
+        })
+        .collect();
+    RuntimeReference { rows, input_scale: f32::from_le_bytes(bytes[28..32].try_into().unwrap()), input_zero_point: word(32) as i32 }
+}
+
+fn reference_path(name: &str, runtime: &str) -> PathBuf {
+    quantized_dir().join(format!("{name}_int8_{runtime}_ref.bin"))
+}
+
+fn qgraph(name: &str, runtime: Runtime) -> QGraph {
+    let path = quantized_dir().join(format!("{name}_int8_qdq.onnx"));
+    let imported = import(&path).unwrap_or_else(|e| panic!("{e}"));
+    let file = imported.quantization.as_ref().expect("a QDQ file has its own quantization");
+    from_file(&imported.graph, file, runtime).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+#[test]
+fn every_fixture_is_compiled_for_both_runtimes() {
+    let mut built: Vec<(&str, &str)> = models::PREQUANTIZED_MODELS.iter().map(|m| (m.name, m.runtime)).collect();
+    built.sort();
+    let mut want: Vec<(&str, &str)> = FIXTURES.iter().flat_map(|&n| [(n, "litert"), (n, "tflm")]).collect();
+    want.sort();
+    assert_eq!(built, want);
+}
+
+/// Generated code and reference interpreter against one runtime's stored outputs, every scan.
+fn check_against(model: &PrequantizedModel, runtime: Runtime) {
+    let stored = read_reference(&reference_path(model.name, model.runtime));
+    assert_eq!(stored.rows.len(), 400, "{}: one row per recorded scan", model.name);
+    let graph = qgraph(model.name, runtime);
+    assert_eq!((graph.input.scale, graph.input.zero_point), (stored.input_scale, stored.input_zero_point), "{}: input quantization", model.name);
+    let (mut raw_same, mut out_same, mut total) = (0, 0, 0);
+    for (index, (input, output, pre_tanh)) in stored.rows.iter().enumerate() {
+        let mut raw = vec![0i8; model.output_len];
+        (model.predict_quantized)(input, &mut raw);
+        let mut out = vec![0i8; model.output_len];
+        (model.output_int8)(&raw, &mut out);
+        let want_raw = reference::run_quantized(&graph, input);
+        assert_eq!(raw, want_raw, "{} ({}) scan {index}: generated code vs reference interpreter", model.name, model.runtime);
+        assert_eq!(Some(out.clone()), reference::activation_output(&graph, &raw), "{} scan {index}: output table", model.name);
+        raw_same += raw.iter().zip(pre_tanh).filter(|(a, b)| a == b).count();
+        out_same += out.iter().zip(output).filter(|(a, b)| a == b).count();
+        total += output.len();
+        if raw != *pre_tanh || out != *output {
+            eprintln!("{} ({}) scan {index}: ours {raw:?} -> {out:?}, runtime {pre_tanh:?} -> {output:?}", model.name, model.runtime);
+        }
+    }
+    println!("{} vs {}: TANH input {raw_same}/{total} identical, int8 output {out_same}/{total} identical", model.name, runtime.name());
+    assert_eq!((raw_same, out_same), (total, total), "{} ({}): bit-identical on every recorded scan", model.name, model.runtime);
+}
+
+#[test]
+fn generated_code_is_bit_identical_with_litert_builtin_ref_on_every_recorded_scan() {
+    for model in models::PREQUANTIZED_MODELS.iter().filter(|m| m.runtime == "litert") {
+        check_against(model, Runtime::LiteRtReference);
+    }
+}
+
+#[test]
+fn generated_code_is_bit_identical_with_tensorflow_lite_micro_on_every_recorded_scan() {
+    for model in models::PREQUANTIZED_MODELS.iter().filter(|m| m.runtime == "tflm") {
+        check_against(model, Runtime::TfliteMicro);
+    }
+}
+
+/// The two runtimes really differ on these scans (only in FULLY_CONNECTED), so matching both is not
+/// an accident of the data.
+#[test]
+fn the_two_runtimes_differ_on_the_fixtures() {
+    for name in FIXTURES {
+        let litert = read_reference(&reference_path(name, "litert"));
+        let tflm = read_reference(&reference_path(name, "tflm"));
+        let differing = litert.rows.iter().zip(&tflm.rows).filter(|(a, b)| a.2 != b.2).count();
+        assert!(differing > 0, "{name}: LiteRT and TFLM agree on every scan");
+        assert!(litert.rows.iter().zip(&tflm.rows).all(|(a, b)| a.0 == b.0), "{name}: same inputs");
+    }
+}
+
+/// Every requantization constant equals the one TFLite derived for its own kernels (recorded in
+/// `_params.json` from the .tflite), and our TANH table is LiteRT's.
+#[test]
+fn constants_equal_the_ones_tflite_derived() {
+    for name in FIXTURES {
+        let path = quantized_dir().join(format!("{name}_int8_params.json"));
+        let params: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let graph = qgraph(name, Runtime::LiteRtReference);
+        let layers = params["layers"].as_array().unwrap();
+        assert_eq!(layers.len(), graph.layers.len(), "{name}: layer count");
+        for (ours, theirs) in graph.layers.iter().zip(layers) {
+            let expected_rule = if theirs["op"] == "FULLY_CONNECTED" { Requantization::RoundedDouble } else { Requantization::Gemmlowp };
+            assert_eq!(ours.requantization, expected_rule, "{name} {}", ours.name);
+            let scales: Vec<f64> = theirs["effective_scale"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            let multipliers: Vec<i64> = theirs["multiplier"].as_array().unwrap().iter().map(|v| v.as_i64().unwrap()).collect();
+            let shifts: Vec<i64> = theirs["shift"].as_array().unwrap().iter().map(|v| v.as_i64().unwrap()).collect();
+            assert_eq!(scales.len(), ours.requant.len(), "{name} {}", ours.name);
+            for c in 0..scales.len() {
+                // The JSON's f64 was computed in Python, where the association of s_in * s_w / s_out
+                // may differ: within 2 ulp. The Q31 multiplier and shift must be identical.
+                let relative = (ours.effective_scale(c) - scales[c]).abs() / scales[c];
+                assert!(relative <= 2.0 * f64::EPSILON, "{name} {} channel {c}: effective scale {} vs {}", ours.name, ours.effective_scale(c), scales[c]);
+                assert_eq!((ours.requant[c].multiplier as i64, ours.requant[c].shift as i64), (multipliers[c], shifts[c]), "{name} {} channel {c}", ours.name);
+            }
+        }
+        let lut: Vec<i8> = params["tanh"]["lut"].as_array().unwrap().iter().map(|v| v.as_i64().unwrap() as i8).collect();
+        assert_eq!(graph.activation_table().map(|t| t.to_vec()), Some(lut), "{name}: TANH table");
+    }
+}
