@@ -4,6 +4,8 @@
 //! scans, stored by `models/quantized/tflite_int8.py` (`_litert_ref.bin`, `_tflm_ref.bin`), and the
 //! per-layer constants TFLite itself derived (`_params.json`).
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
 use tinylidar::{models, PrequantizedModel};
@@ -145,4 +147,54 @@ fn constants_equal_the_ones_tflite_derived() {
         let lut: Vec<i8> = params["tanh"]["lut"].as_array().unwrap().iter().map(|v| v.as_i64().unwrap() as i8).collect();
         assert_eq!(graph.activation_table().map(|t| t.to_vec()), Some(lut), "{name}: TANH table");
     }
+}
+
+/// The second QDQ dialect: onnxruntime's `quantize_static` output (float input with a
+/// QuantizeLinear, Conv with an int32 bias, ReLU folded into the quantization range, Gemm, float
+/// Tanh and output), made by `models/ort_qdq.py` from the PyTorch-layout L. onnxruntime runs it in
+/// float between the Q/DQ pairs, so the references (its stored outputs, and tract on the same file)
+/// are within a few int8 steps of the last layer, not bit for bit.
+#[test]
+fn onnxruntime_quantize_static_models_compile_with_their_own_scales() {
+    use tinylidar_compile::qdq::{FileOutput, TractQdqFile};
+    let path = quantized_dir().join("tinylidarnet_l_torch_ort_qdq.onnx");
+    let imported = import(&path).unwrap_or_else(|e| panic!("{e}"));
+    let file = imported.quantization.as_ref().expect("a QDQ file");
+    assert!(!file.int8_input, "quantize_static keeps a float input");
+    let graph = from_file(&imported.graph, file, Runtime::LiteRtReference).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(graph.activation_output, None, "quantize_static leaves the Tanh in float");
+    // tanh' <= 1: one step of the last layer's output moves the result by at most its scale.
+    let step = graph.output_params().scale;
+
+    let bytes = std::fs::read(quantized_dir().join("tinylidarnet_l_torch_ort_outputs.bin")).unwrap();
+    assert_eq!(&bytes[..8], b"TLORTOUT");
+    let rows = u32::from_le_bytes(bytes[8..12].try_into().unwrap()) as usize;
+    let outputs = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    let ort: Vec<f32> = bytes[16..].chunks_exact(4).map(|b| f32::from_le_bytes(b.try_into().unwrap())).collect();
+    assert_eq!(ort.len(), rows * outputs);
+
+    let scans = common::scans_for_model(&path);
+    assert_eq!(scans.len(), rows);
+    let tract = TractQdqFile::load(&path, &imported.graph.source.input_shape, false).unwrap_or_else(|e| panic!("{e}"));
+    let (mut max_ort, mut max_tract, mut close_ort, mut total) = (0.0f32, 0.0f32, 0, 0);
+    for (index, scan) in scans.iter().enumerate() {
+        let ours = reference::run(&graph, scan);
+        let FileOutput::Float(theirs) = tract.run(index, &[], scan).unwrap() else { panic!("quantize_static's output is float") };
+        for (k, &v) in ours.iter().enumerate() {
+            let d = (v - ort[index * outputs + k]).abs();
+            max_ort = max_ort.max(d);
+            close_ort += usize::from(d <= step);
+            max_tract = max_tract.max((v - theirs[k]).abs());
+            total += 1;
+        }
+    }
+    println!(
+        "tinylidarnet_l_torch quantize_static: vs onnxruntime max {:.2} steps ({close_ort}/{total} within one), vs tract max {:.2} steps",
+        max_ort / step,
+        max_tract / step
+    );
+    // Measured 2.3 steps at most (float between Q/DQ pairs vs integer kernels); 4 leaves room for
+    // other onnxruntime versions' rounding.
+    assert!(max_ort <= 4.0 * step && max_tract <= 4.0 * step, "onnxruntime {max_ort}, tract {max_tract}, step {step}");
+    assert!(close_ort * 2 > total, "most outputs within one step of onnxruntime: {close_ort}/{total}");
 }

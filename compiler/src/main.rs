@@ -7,6 +7,9 @@ use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use tinylidar_compile::check::{model_inputs, Agreement, TractReference};
+use tinylidar_compile::import::prequantized::FileQuantization;
+use tinylidar_compile::qdq::{FileOutput, TractQdqFile};
+use tinylidar_compile::quantize::from_file::Runtime;
 use tinylidar_compile::{codegen, emit, ir, metadata, quantize, report};
 
 /// The project's standard recorded scans (400 Hokuyo UST-10LX scans recorded in the simulator on a
@@ -73,6 +76,11 @@ struct CompileArgs {
     /// `minmax`, `percentile` (99.99) or `percentile:P`.
     #[arg(long, default_value = "best", value_parser = parse_choice)]
     calibration: quantize::Choice,
+    /// For a pre-quantized (QDQ) model: whose integer results to reproduce bit for bit, `litert`
+    /// (LiteRT's reference kernels, BUILTIN_REF) or `tflm` (TensorFlow Lite Micro). They differ only
+    /// in how FULLY_CONNECTED rounds.
+    #[arg(long, default_value = "litert")]
+    runtime: Runtime,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -105,10 +113,13 @@ fn main() -> ExitCode {
 }
 
 fn compile(args: CompileArgs) -> Result<()> {
-    let model = args.model.context("a model is required")?;
+    let model = args.model.clone().context("a model is required")?;
     let overrides = args.meta.iter().map(|m| metadata::parse_override(m)).collect::<Result<Vec<_>, _>>()?;
-    let graph = tinylidar_compile::import::import_path(&model)?;
-    let graph = graph.with_metadata_overrides(&overrides).with_context(|| format!("{}", model.display()))?;
+    let imported = tinylidar_compile::import::import(&model)?;
+    let graph = imported.graph.with_metadata_overrides(&overrides).with_context(|| format!("{}", model.display()))?;
+    if let Some(file) = &imported.quantization {
+        return compile_prequantized(&args, &model, graph, file);
+    }
     if graph.metadata.all_defaults() {
         println!("note: {} carries no tinylidar metadata; scan layout and output maps are defaults", model.display());
     }
@@ -158,6 +169,76 @@ fn compile(args: CompileArgs) -> Result<()> {
     };
     emit::write_module(&module, &out)?;
     println!("wrote {} ({} KiB)", out.display(), module.text.len() / 1024);
+    Ok(())
+}
+
+/// A pre-quantized (QDQ) model: its own scales, no calibration; checked against tract running the
+/// file itself.
+fn compile_prequantized(args: &CompileArgs, model: &Path, graph: ir::Graph, file: &FileQuantization) -> Result<()> {
+    anyhow::ensure!(
+        args.precision == Precision::Int8,
+        "{} is pre-quantized (QDQ): it compiles to int8 with its own scales; for fp32, compile the float model it was quantized from",
+        model.display()
+    );
+    println!(
+        "note: {} is pre-quantized (QDQ): compiled with its own scales and zero points, integer results as {} (no calibration{})",
+        model.display(),
+        args.runtime.name(),
+        if args.calibration != quantize::Choice::Best { "; --calibration is ignored" } else { "" }
+    );
+    if graph.metadata.all_defaults() {
+        println!("note: {} carries no tinylidar metadata; scan layout and output maps are defaults", model.display());
+    }
+    let compiled = tinylidar_compile::compile_prequantized(&graph, file, args.runtime, &codegen::Options::default())
+        .with_context(|| format!("int8 compilation of {}", model.display()))?;
+    println!("{}", report::int8_summary(&compiled.plan, &[]));
+    if !args.no_check {
+        let (label, inputs) = match &args.scans {
+            Some(path) => (format!("recorded scans of {}", path.display()), recorded_inputs(path, args.topic.as_deref(), &graph)?),
+            None => ("bundled recorded scans".to_string(), recorded_inputs(Path::new(BUNDLED_SCANS), None, &graph)?),
+        };
+        check_against_file(model, &graph, file, &compiled.plan.graph, &label, &inputs)?;
+    }
+    let out = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(model))));
+    emit::write_module(&compiled.module, &out)?;
+    println!("wrote {} ({} KiB)", out.display(), compiled.module.text.len() / 1024);
+    Ok(())
+}
+
+/// Our int8 model (the reference interpreter, which the generated code matches bit for bit) against
+/// tract running the QDQ file in float between its Q/DQ pairs: reported in int8 steps of the output.
+fn check_against_file(model: &Path, graph: &ir::Graph, file: &FileQuantization, q: &quantize::QGraph, label: &str, inputs: &[Vec<f32>]) -> Result<()> {
+    use quantize::reference;
+    anyhow::ensure!(!inputs.is_empty(), "no scans to check on");
+    let tract = TractQdqFile::load(model, &graph.source.input_shape, file.int8_input)?;
+    let step = q.activation_output.unwrap_or(q.output_params()).scale;
+    let (mut identical, mut total, mut max_steps) = (0usize, 0usize, 0.0f32);
+    let progress = bar(inputs.len() as u64, "checking");
+    for (index, scan) in inputs.iter().enumerate() {
+        let quantized = reference::quantize_input(q, scan);
+        let raw = reference::run_quantized(q, &quantized);
+        let steps: Vec<f32> = match tract.run(index, &quantized, scan)? {
+            FileOutput::Int8(theirs) => {
+                let ours = reference::activation_output(q, &raw).unwrap_or(raw);
+                ours.iter().zip(&theirs).map(|(a, b)| (*a as f32 - *b as f32).abs()).collect()
+            }
+            FileOutput::Float(theirs) => q.finish(&raw).iter().zip(&theirs).map(|(a, b)| ((a - b) / step).abs()).collect(),
+        };
+        for s in steps {
+            identical += usize::from(s < 0.5);
+            total += 1;
+            max_steps = max_steps.max(s);
+        }
+        progress.inc(1);
+    }
+    progress.finish_and_clear();
+    println!(
+        "check: int8 vs tract running {} on {} {label}: {identical}/{total} outputs identical ({:.1} %), max {max_steps:.1} int8 steps \
+         (tract computes in float between the Q/DQ pairs and rounds half to even, so a step or two apart is expected)",
+        model.display(),
+        inputs.len(),
+        100.0 * identical as f64 / total.max(1) as f64
+    );
     Ok(())
 }
 

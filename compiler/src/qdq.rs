@@ -25,7 +25,7 @@ const IR_VERSION: i64 = 7;
 pub enum QdqError {
     #[error("cannot write {path}: {source}")]
     Write { path: String, source: std::io::Error },
-    #[error("tract cannot load the exported QDQ model: {0}")]
+    #[error("tract cannot load the QDQ model: {0}")]
     Load(String),
     #[error("tract failed on scan {index} of the QDQ model: {reason}")]
     Run { index: usize, reason: String },
@@ -297,7 +297,13 @@ impl TractQdqFile {
     pub fn load(path: &Path, input_shape: &[usize], int8_input: bool) -> Result<TractQdqFile, QdqError> {
         let load = || -> TractResult<std::sync::Arc<TypedRunnableModel>> {
             let fact = if int8_input { i8::fact(input_shape) } else { f32::fact(input_shape) };
-            tract_onnx::onnx().model_for_path(path)?.with_input_fact(0, fact.into())?.into_optimized()?.into_runnable()
+            let onnx = tract_onnx::onnx();
+            let mut proto = onnx.proto_model_for_path(path)?;
+            // Shape annotations with a symbolic batch contradict the batch of 1 we run.
+            if let Some(graph) = proto.graph.as_mut() {
+                graph.value_info.clear();
+            }
+            onnx.model_for_proto_model(&proto)?.with_input_fact(0, fact.into())?.into_optimized()?.into_runnable()
         };
         let plan = crate::import::guard(load).map_err(|e| QdqError::Load(format!("{}: {e}", path.display())))?;
         Ok(TractQdqFile { plan, shape: input_shape.to_vec(), int8_input })

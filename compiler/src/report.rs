@@ -177,8 +177,15 @@ pub fn int8_summary(plan: &crate::arena::ArenaPlan, candidates: &[crate::quantiz
         crate::quantize::ScaleOrigin::Calibrated(c) => writeln!(out, "int8 (TFLite scheme): calibrated with {} on {} {}", c.method.name(), c.scans, c.source),
         origin => writeln!(out, "int8 (TFLite scheme): {}", origin.describe()),
     };
-    for (name, rule) in graph.layers.iter().map(|l| (&l.name, l.requantization)).filter(|(_, r)| *r != crate::quantize::Requantization::Gemmlowp) {
-        let _ = writeln!(out, "  {name}: requantized as {}", rule.describe());
+    let rounded: Vec<usize> =
+        graph.layers.iter().enumerate().filter(|(_, l)| l.requantization != crate::quantize::Requantization::Gemmlowp).map(|(i, _)| i + 1).collect();
+    if !rounded.is_empty() {
+        let _ = writeln!(
+            out,
+            "  layers {:?} requantized as {}, the others gemmlowp",
+            rounded,
+            crate::quantize::Requantization::RoundedDouble.describe()
+        );
     }
     if candidates.len() > 1 {
         for (i, c) in candidates.iter().enumerate() {

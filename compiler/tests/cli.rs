@@ -88,3 +88,21 @@ fn ambiguous_topic_lists_the_candidates() {
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.contains("/scan") && stderr.contains("/scan_rear"), "{stderr}");
 }
+
+#[test]
+fn prequantized_model_compiles_with_its_own_scales_and_is_checked_against_tract() {
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_tinylidarnet_s_qdq.rs");
+    let output = compiler().args(["models/quantized/tinylidarnet_s_int8_qdq.onnx", "--runtime", "tflm", "-o"]).arg(&out).output().expect("runs");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
+    assert!(stdout.contains("is pre-quantized (QDQ): compiled with its own scales") && stdout.contains("TensorFlow Lite Micro"), "{stdout}");
+    assert!(!stdout.contains("calibrated with"), "no calibration for a pre-quantized model: {stdout}");
+    assert!(stdout.contains("check: int8 vs tract running models/quantized/tinylidarnet_s_int8_qdq.onnx on 400 bundled recorded scans"), "{stdout}");
+    let module = std::fs::read_to_string(&out).expect("module written");
+    assert!(module.contains("pub fn output_int8") && !module.contains("fn requantize_f64"), "TFLM: gemmlowp everywhere");
+
+    let output = compiler().args(["models/quantized/tinylidarnet_s_int8_qdq.onnx", "--precision", "fp32", "-o", "/dev/null"]).output().expect("runs");
+    assert_eq!(output.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("is pre-quantized (QDQ)") && stderr.contains("compile the float model"), "{stderr}");
+}

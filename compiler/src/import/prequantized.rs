@@ -379,6 +379,9 @@ pub fn split(proto: &pb::ModelProto) -> Result<(pb::ModelProto, FileQuantization
     let used: std::collections::HashSet<&str> = kept_nodes.iter().flat_map(|n| n.input.iter().map(|s| s.as_str())).collect();
     let mut float_graph = graph.clone();
     float_graph.node = kept_nodes.clone();
+    // Intermediate shape annotations describe the int8 tensors that are gone (and may carry a
+    // symbolic batch that contradicts the fixed one we compile for).
+    float_graph.value_info.clear();
     float_graph.initializer = graph
         .initializer
         .iter()
@@ -435,4 +438,88 @@ fn dequantize(values: &Constant, params: &Params, axis: i64) -> Result<Vec<f32>,
             (params.scales[c] as f64 * (q as f64 - params.zero_points[c] as f64)) as f32
         })
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use prost::Message;
+
+    fn fixture() -> pb::ModelProto {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/quantized/tinylidarnet_s_int8_qdq.onnx");
+        pb::ModelProto::decode(std::fs::read(path).expect("fixture exists").as_slice()).expect("fixture decodes")
+    }
+
+    fn graph_mut(model: &mut pb::ModelProto) -> &mut pb::GraphProto {
+        model.graph.as_mut().expect("fixture has a graph")
+    }
+
+    /// The initializer feeding input `slot` of the first node of type `op` whose input 0 satisfies
+    /// `pick`.
+    fn initializer_of<'m>(model: &'m mut pb::ModelProto, op: &str, pick: impl Fn(&pb::NodeProto, &[pb::TensorProto]) -> bool, slot: usize) -> &'m mut pb::TensorProto {
+        let graph = graph_mut(model);
+        let name = graph.node.iter().find(|n| n.op_type == op && pick(n, &graph.initializer)).expect("node exists").input[slot].clone();
+        graph.initializer.iter_mut().find(|i| i.name == name).expect("initializer exists")
+    }
+
+    fn is_weight(node: &pb::NodeProto, inits: &[pb::TensorProto]) -> bool {
+        inits.iter().any(|i| i.name == node.input[0] && i.data_type == DataType::Int8 as i32 && i.dims.len() > 1)
+    }
+
+    #[test]
+    fn the_fixture_splits_into_nine_layers_with_an_int8_input() {
+        let (float, file) = split(&fixture()).expect("splits");
+        assert_eq!(file.layers.len(), 9);
+        assert!(file.int8_input);
+        assert_eq!(file.input, TensorQuant { scale: 10.0 / 255.0, zero_point: -128 });
+        assert_eq!(file.output, Some(TensorQuant { scale: 1.0 / 128.0, zero_point: 0 }));
+        let graph = float.graph.unwrap();
+        assert!(!is_qdq(&graph), "no Q/DQ left in the float model");
+        assert!(graph.initializer.iter().all(|i| i.data_type == DataType::Float as i32 || i.data_type == DataType::Int64 as i32));
+    }
+
+    #[test]
+    fn asymmetric_weights_are_rejected_by_name() {
+        let mut model = fixture();
+        let zero_point = initializer_of(&mut model, "DequantizeLinear", is_weight, 2);
+        zero_point.raw_data.clear();
+        zero_point.int32_data = vec![3; zero_point.dims.iter().product::<i64>().max(1) as usize];
+        let error = split(&model).unwrap_err();
+        assert!(error.contains("non-zero zero points") && error.contains("weights"), "{error}");
+    }
+
+    #[test]
+    fn requantizing_between_layers_is_rejected() {
+        let mut model = fixture();
+        // The DequantizeLinear after the first conv's QuantizeLinear reads a different scale.
+        let graph = graph_mut(&mut model);
+        let q = graph.node.iter().find(|n| n.op_type == "QuantizeLinear").expect("a QuantizeLinear").output[0].clone();
+        let dq = graph.node.iter_mut().find(|n| n.op_type == "DequantizeLinear" && n.input[0] == q).expect("its DequantizeLinear");
+        dq.input[1] = "const_33".into(); // the input scale, 10/255, not the conv output's
+        let error = split(&model).unwrap_err();
+        assert!(error.contains("requantizing between layers is not supported"), "{error}");
+    }
+
+    #[test]
+    fn float_weights_are_not_a_prequantized_model() {
+        let mut model = fixture();
+        // Replace the first conv weight's DequantizeLinear by an Identity of a float initializer.
+        let graph = graph_mut(&mut model);
+        let index = graph.node.iter().position(|n| n.op_type == "DequantizeLinear" && is_weight(n, &graph.initializer)).unwrap();
+        let output = graph.node[index].output[0].clone();
+        graph.node.remove(index);
+        graph.initializer.push(float_initializer(&output, &[64, 64, 1, 3], vec![0.0; 64 * 64 * 3]));
+        let error = split(&model).unwrap_err();
+        assert!(error.contains("is not a DequantizeLinear of an int8 initializer"), "{error}");
+    }
+
+    #[test]
+    fn non_positive_scales_are_rejected() {
+        let mut model = fixture();
+        let scale = initializer_of(&mut model, "DequantizeLinear", is_weight, 1);
+        let count = scale.dims.iter().product::<i64>().max(1) as usize;
+        scale.raw_data = [0.0f32].repeat(count).iter().flat_map(|v| v.to_le_bytes()).collect();
+        let error = split(&model).unwrap_err();
+        assert!(error.contains("scales must be positive finite"), "{error}");
+    }
 }
