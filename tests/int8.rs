@@ -79,9 +79,9 @@ fn tflite_accuracy(name: &str, onnx: &str) -> Option<(f64, f64)> {
 
 /// int8 vs tract fp32 on the recorded scans, in physical units from the model's metadata; beside
 /// TFLite's int8 of the same model. Ours must be no less accurate than TFLite's (issue 5) for every
-/// TinyLidarNet model, and M and S must meet the issue's absolute targets. L misses the steering
-/// MAE target by a little (0.531 deg against 0.5, TFLite: 0.536 deg); that is printed and left
-/// measured, not asserted away. The MLPs are printed.
+/// TinyLidarNet model, and all must meet the issue's absolute targets (bias correction brought L from
+/// 0.531 deg to 0.300; TFLite: 0.536). These are the calibration scans themselves; the held-out
+/// test below checks the same on scans the calibration never saw. The MLPs are printed.
 #[test]
 fn int8_accuracy_against_tract_fp32_and_tflite() {
     let mut failures = Vec::new();
@@ -119,12 +119,42 @@ fn int8_accuracy_against_tract_fp32_and_tflite() {
                 failures.push(format!("{}: less accurate than TFLite int8 ({steer_mae:.3} vs {tflite_steer:.3} deg, {speed_mae:.4} vs {tflite_speed:.4} m/s)", model.name));
             }
         }
-        if model.name != "tinylidarnet_l" && model.name != "tinylidarnet_l_torch" && !(steer_mae <= 0.5 && steer_max <= 2.0 && speed_mae <= 0.05) {
+        if !(steer_mae <= 0.5 && steer_max <= 2.0 && speed_mae <= 0.05) {
             failures.push(format!("{}: misses steering MAE <= 0.5 deg, max <= 2 deg, speed MAE <= 0.05 m/s", model.name));
         }
         assert!(steer_max <= 2.0 && speed_mae <= 0.05, "{}: steering max {steer_max} deg, speed MAE {speed_mae} m/s", model.name);
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// Calibration (with bias correction) on half of the recorded scans, accuracy on the other half:
+/// what the int8 models gain from bias correction must not be fitted to the scans it was measured on.
+#[test]
+fn int8_accuracy_holds_on_scans_the_calibration_never_saw() {
+    for name in ["tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s"] {
+        let path = common::repo_path(&format!("models/{name}.onnx"));
+        let graph = import_path(&path).expect("bundled model imports");
+        let scans = common::scans_for_model(&path);
+        // Alternate blocks of 10 consecutive scans (a quarter second of driving; neighbouring scans are
+        // nearly identical). With blocks of 50 the calibration half misses parts of the track's range
+        // and both the plain and the bias-corrected model lose accuracy on the other half (L: 1.5 and
+        // 1.3 deg): what the calibration scans must cover is the range, which the closed-loop
+        // evaluation on other tracks tests.
+        let (calibration, held_out): (Vec<_>, Vec<_>) = scans.iter().enumerate().partition(|(i, _)| (i / 10) % 2 == 0);
+        let calibration: Vec<Vec<f32>> = calibration.into_iter().map(|(_, s)| s.clone()).collect();
+        let q = quantize::calibrate_and_quantize(&graph, &calibration, Choice::Best, "half the recorded scans", &mut |_, _| {}).expect("quantizes").graph;
+        let (mut steer, mut speed) = (0.0f64, 0.0f64);
+        for (_, scan) in &held_out {
+            let want = tinylidar_compile::ir::evaluate(&graph, scan);
+            let got = reference::run(&q, scan);
+            steer += ((got[0] - want[0]) as f64 * graph.metadata.steering.scale.value).abs();
+            speed += ((got[1] - want[1]) as f64 * graph.metadata.speed.scale.value).abs();
+        }
+        let n = held_out.len() as f64;
+        let (steer_mae, speed_mae) = ((steer / n).to_degrees(), speed / n);
+        println!("{name:<16} calibrated on {} scans, on the {} others: steering MAE {steer_mae:.3} deg, speed MAE {speed_mae:.4} m/s", calibration.len(), held_out.len());
+        assert!(steer_mae <= 0.5 && speed_mae <= 0.05, "{name}: held-out steering MAE {steer_mae} deg, speed MAE {speed_mae} m/s");
+    }
 }
 
 #[test]

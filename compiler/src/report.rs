@@ -174,7 +174,7 @@ pub fn int8_summary(plan: &crate::arena::ArenaPlan, candidates: &[crate::quantiz
     let graph = &plan.graph;
     let mut out = String::new();
     let _ = match &graph.scales {
-        crate::quantize::ScaleOrigin::Calibrated(c) => writeln!(out, "int8 (TFLite scheme): calibrated with {} on {} {}", c.method.name(), c.scans, c.source),
+        crate::quantize::ScaleOrigin::Calibrated(c) => writeln!(out, "int8 (TFLite scheme): calibrated with {} on {} {}", c.describe_method(), c.scans, c.source),
         origin => writeln!(out, "int8 (TFLite scheme): {}", origin.describe()),
     };
     let rounded: Vec<usize> =

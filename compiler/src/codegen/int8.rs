@@ -111,7 +111,7 @@ fn emit_header(plan: &ArenaPlan, names: &[String]) -> TokenStream {
         format!(
             "- {}; the output is int8 at scale {:e}, zero point {}, then {} in f32",
             match &graph.scales {
-                ScaleOrigin::Calibrated(c) => format!("Calibration: {} over {} scans ({})", c.method.name(), c.scans, c.source),
+                ScaleOrigin::Calibrated(c) => format!("Calibration: {} over {} scans ({})", c.describe_method(), c.scans, c.source),
                 origin => format!("Scales: {}", origin.describe()),
             },
             output.scale,

@@ -57,6 +57,15 @@ pub struct Summary {
     pub scans: usize,
     /// Where the scans came from (file and topic, or "bundled recorded scans").
     pub source: String,
+    /// The int32 biases were corrected on the same scans ([`super::bias_correction`]).
+    pub bias_corrected: bool,
+}
+
+impl Summary {
+    /// `min/max`, or `min/max + bias correction`.
+    pub fn describe_method(&self) -> String {
+        if self.bias_corrected { format!("{} + bias correction", self.method.name()) } else { self.method.name() }
+    }
 }
 
 /// Real ranges of the model input and of every computing layer's int8 tensor (Flatten excluded),
@@ -191,7 +200,7 @@ pub fn calibrate(
     Ok(Ranges {
         input,
         layers: tails.iter().map(Tails::range).collect(),
-        summary: Summary { method, scans: scans.len(), source: source.to_string() },
+        summary: Summary { method, scans: scans.len(), source: source.to_string(), bias_corrected: false },
     })
 }
 

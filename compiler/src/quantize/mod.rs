@@ -18,6 +18,7 @@
 //!
 //! Flatten disappears: channels-last data is already in flatten order.
 
+pub mod bias_correction;
 pub mod calibrate;
 pub mod fixed;
 pub mod from_file;
@@ -192,7 +193,7 @@ impl ScaleOrigin {
     /// One line for headers and reports.
     pub fn describe(&self) -> String {
         match self {
-            ScaleOrigin::Calibrated(c) => format!("calibrated with {} over {} scans ({})", c.method.name(), c.scans, c.source),
+            ScaleOrigin::Calibrated(c) => format!("calibrated with {} over {} scans ({})", c.describe_method(), c.scans, c.source),
             ScaleOrigin::File { runtime } => format!("the pre-quantized model's own scales and zero points, integer results as {}", runtime.name()),
         }
     }
@@ -485,7 +486,8 @@ pub fn calibrate_and_quantize(
         Choice::Best => CANDIDATES.to_vec(),
         Choice::Fixed(method) => vec![method],
     };
-    let total = scans.len() * methods.len() * if methods.len() > 1 { 2 } else { 1 };
+    // Per method: calibration, bias correction and (when choosing) scoring, one pass over the scans each.
+    let total = scans.len() * methods.len() * if methods.len() > 1 { 3 } else { 2 };
     let mut done = 0;
     let float: Vec<Vec<f32>> = if methods.len() > 1 { scans.iter().map(|s| crate::ir::evaluate(graph, s)).collect() } else { Vec::new() };
     let mut results = Vec::new();
@@ -494,7 +496,13 @@ pub fn calibrate_and_quantize(
             done += 1;
             progress(done, total);
         })?;
-        let q = quantize(graph, &ranges)?;
+        let mut q = quantize(graph, &ranges)?;
+        let before = done;
+        bias_correction::correct(&mut q, graph, scans, &mut |step, steps| progress(before + step * scans.len() / steps.max(1), total));
+        done = before + scans.len();
+        if let ScaleOrigin::Calibrated(summary) = &mut q.scales {
+            summary.bias_corrected = true;
+        }
         let (mut sum, mut max, mut count) = (0.0f64, 0.0f64, 0usize);
         if methods.len() > 1 {
             for (scan, want) in scans.iter().zip(&float) {

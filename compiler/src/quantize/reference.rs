@@ -51,12 +51,19 @@ fn requantize(layer: &QLayer, channel: usize, acc: i32) -> i8 {
     (scaled + layer.output.zero_point as i64).clamp(layer.clamp.0 as i64, layer.clamp.1 as i64) as i8
 }
 
-fn run_layer(layer: &QLayer, x: &[i8]) -> Vec<i8> {
+/// One layer on its int8 input.
+pub fn run_layer(layer: &QLayer, x: &[i8]) -> Vec<i8> {
+    let channels = layer.kind.out_channels();
+    accumulators(layer, x).iter().enumerate().map(|(i, &acc)| requantize(layer, i % channels, acc)).collect()
+}
+
+/// The int32 accumulators `bias[c] + sum(x * w)` of one layer, `[position][channel]`.
+pub fn accumulators(layer: &QLayer, x: &[i8]) -> Vec<i32> {
     let row_len = layer.kind.row_len();
     match layer.kind {
         QKind::Conv1d { in_channels, out_channels, kernel, stride, dilation, .. } => {
             let out_len = layer.kind.out_len();
-            let mut y = vec![0i8; out_len * out_channels];
+            let mut y = vec![0i32; out_len * out_channels];
             for t in 0..out_len {
                 for c in 0..out_channels {
                     let mut acc = layer.bias[c];
@@ -67,7 +74,7 @@ fn run_layer(layer: &QLayer, x: &[i8]) -> Vec<i8> {
                             acc += x[position * in_channels + i] as i32 * w;
                         }
                     }
-                    y[t * out_channels + c] = requantize(layer, c, acc);
+                    y[t * out_channels + c] = acc;
                 }
             }
             y
@@ -78,7 +85,7 @@ fn run_layer(layer: &QLayer, x: &[i8]) -> Vec<i8> {
                 for i in 0..in_features {
                     acc += x[i] as i32 * layer.weight[o * row_len + i] as i32;
                 }
-                requantize(layer, o, acc)
+                acc
             })
             .collect(),
     }
