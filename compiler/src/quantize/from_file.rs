@@ -9,7 +9,7 @@
 
 use std::str::FromStr;
 
-use super::{assemble, QGraph, QKind, QuantParams, QuantizeError, Requantization, ScaleOrigin, ACTIVATION_MAX, ACTIVATION_MIN};
+use super::{assemble, check_activation, float_layer, FloatLayer, QGraph, QKind, QuantParams, QuantizeError, Requantization, ScaleOrigin, ACTIVATION_MAX, ACTIVATION_MIN};
 use crate::import::prequantized::{FileQuantization, TensorQuant};
 use crate::ir::{Activation, Graph, Op};
 
@@ -85,27 +85,9 @@ pub fn from_file(graph: &Graph, file: &FileQuantization, runtime: Runtime) -> Re
     let last = computing.len() - 1;
     for (index, (node, quant)) in computing.iter().zip(&file.layers).enumerate() {
         let fail = |reason: String| FromFileError::Layer { layer: node.name.clone(), node: quant.node.clone(), reason };
-        let (kind, weight, bias, activation) = match &node.op {
-            Op::Conv1d(c) => (
-                QKind::Conv1d {
-                    in_len: c.in_len,
-                    in_channels: c.in_channels,
-                    out_channels: c.out_channels,
-                    kernel: c.kernel,
-                    stride: c.stride,
-                    dilation: c.dilation,
-                },
-                &c.weight,
-                &c.bias,
-                c.activation,
-            ),
-            Op::Dense(d) => (QKind::Dense { in_features: d.in_features, out_features: d.out_features }, &d.weight, &d.bias, d.activation),
-            Op::Flatten { .. } => continue,
-        };
-        match activation {
-            Activation::Tanh if index == last => output_activation = Activation::Tanh,
-            Activation::Tanh => return Err(QuantizeError::Activation { layer: node.name.clone(), activation: "tanh" }.into()),
-            Activation::Relu | Activation::Identity => {}
+        let Some(FloatLayer { kind, weight, bias, activation }) = float_layer(&node.op) else { continue };
+        if check_activation(&node.name, activation, index == last)? {
+            output_activation = Activation::Tanh;
         }
         let channels = kind.out_channels();
         if quant.weight_scales.len() != channels || quant.weight_count != weight.len() {

@@ -278,6 +278,50 @@ pub enum QuantizeError {
     RangeCount { found: usize, expected: usize },
 }
 
+/// A computing float layer's geometry, weights, biases and activation, as the int8 layer needs them.
+pub(crate) struct FloatLayer<'g> {
+    pub kind: QKind,
+    pub weight: &'g [f32],
+    pub bias: &'g [f32],
+    pub activation: Activation,
+}
+
+/// The computing layer behind `op` (`None` for Flatten, which disappears in int8).
+pub(crate) fn float_layer(op: &Op) -> Option<FloatLayer<'_>> {
+    match op {
+        Op::Conv1d(c) => Some(FloatLayer {
+            kind: QKind::Conv1d {
+                in_len: c.in_len,
+                in_channels: c.in_channels,
+                out_channels: c.out_channels,
+                kernel: c.kernel,
+                stride: c.stride,
+                dilation: c.dilation,
+            },
+            weight: &c.weight,
+            bias: &c.bias,
+            activation: c.activation,
+        }),
+        Op::Dense(d) => Some(FloatLayer {
+            kind: QKind::Dense { in_features: d.in_features, out_features: d.out_features },
+            weight: &d.weight,
+            bias: &d.bias,
+            activation: d.activation,
+        }),
+        Op::Flatten { .. } => None,
+    }
+}
+
+/// Tanh is only quantizable as the last layer's activation (applied after dequantizing); returns
+/// whether this layer's activation is that output tanh.
+pub(crate) fn check_activation(layer: &str, activation: Activation, is_last: bool) -> Result<bool, QuantizeError> {
+    match activation {
+        Activation::Tanh if is_last => Ok(true),
+        Activation::Tanh => Err(QuantizeError::Activation { layer: layer.to_string(), activation: "tanh" }),
+        Activation::Relu | Activation::Identity => Ok(false),
+    }
+}
+
 /// Quantizes a validated float graph with the activation ranges from calibration.
 pub fn quantize(graph: &Graph, ranges: &Ranges) -> Result<QGraph, QuantizeError> {
     let computing: Vec<_> = graph.nodes.iter().filter(|n| !matches!(n.op, Op::Flatten { .. })).collect();
@@ -290,27 +334,9 @@ pub fn quantize(graph: &Graph, ranges: &Ranges) -> Result<QGraph, QuantizeError>
     let last = computing.len().saturating_sub(1);
     let mut output_activation = Activation::Identity;
     for (index, (node, &(lo, hi))) in computing.iter().zip(&ranges.layers).enumerate() {
-        let (kind, weight, bias, activation) = match &node.op {
-            Op::Conv1d(c) => (
-                QKind::Conv1d {
-                    in_len: c.in_len,
-                    in_channels: c.in_channels,
-                    out_channels: c.out_channels,
-                    kernel: c.kernel,
-                    stride: c.stride,
-                    dilation: c.dilation,
-                },
-                &c.weight,
-                &c.bias,
-                c.activation,
-            ),
-            Op::Dense(d) => (QKind::Dense { in_features: d.in_features, out_features: d.out_features }, &d.weight, &d.bias, d.activation),
-            Op::Flatten { .. } => continue,
-        };
-        match activation {
-            Activation::Tanh if index == last => output_activation = Activation::Tanh,
-            Activation::Tanh => return Err(QuantizeError::Activation { layer: node.name.clone(), activation: "tanh" }),
-            Activation::Relu | Activation::Identity => {}
+        let Some(FloatLayer { kind, weight, bias, activation }) = float_layer(&node.op) else { continue };
+        if check_activation(&node.name, activation, index == last)? {
+            output_activation = Activation::Tanh;
         }
         let output = QuantParams::from_range(lo, hi);
         let layer = quantize_layer(&node.name, kind, weight, bias, activation, current, output)?;
