@@ -15,15 +15,20 @@ For each model (default: the six tinylidarnet_{l,m,s}, mlp256_{l,m,s}):
      DequantizeLinear kept), <name>_int8_litert_ref.bin (int8 input, BUILTIN_REF int8 output and the
      int8 input of TANH for every scan; format in models/quantized/README.md) and
      <name>_int8_params.json (every tensor's scales / zero points, the ops, the TANH lookup table);
-  5. write models/quantized/tflite_int8_report.json and print the accuracy table.
+  5. write models/quantized/tflite_int8_report.json and print the accuracy table;
+  6. (with tinylidarnet_l, or alone with --floatio) the float-I/O fixture of issue 10 item 6: the same
+     conversion with float input and output (QUANTIZE ... TANH, DEQUANTIZE, as the paper's
+     TLN_L_int8.tflite), <name>_int8_floatio.tflite, its QDQ export and <name>_int8_floatio_litert_ref.bin
+     (float inputs, BUILTIN_REF float outputs, the int8 values in between), plus measurements of how
+     QUANTIZE and DEQUANTIZE compute (models/quantized/FLOATIO.md).
 
 Input quantization (documented, and checked against TFLite's own QUANTIZE kernel on a float-input
 conversion of the same model): q = clamp(round_half_away_from_zero(x / s) + z, -128, 127), with
 x / s computed in float32 (TFLite's AffineQuantize: TfLiteRound = std::round on float).
 
 Run (from the repository root):
-    /opt/tlvenv/bin/python models/tflite_int8.py [--models NAME ...] [--out models/quantized]
-Needs: tensorflow-cpu 2.21, tf2onnx 1.17, onnx, onnxruntime, numpy, mcap, mcap-ros2-support,
+    /opt/tlvenv/bin/python models/tflite_int8.py [--models NAME ...] [--out models/quantized] [--floatio]
+Needs: tensorflow-cpu 2.21, keras 3.15.1 (3.16 names the tensors differently), tf2onnx 1.17, onnx, onnxruntime, numpy, mcap, mcap-ros2-support,
 ai-edge-litert 2.3.0 (all in /opt/tlvenv).
 """
 import argparse
@@ -706,7 +711,9 @@ def step_histogram(a, b):
 # ---------------------------------------------------------------------------------------------
 
 
-def process(name, scans, out_dir, log, use_tflm=True):
+def keras_for(name, scans, log):
+    """The model's Keras rebuild from models/<name>.onnx, checked against onnxruntime, and its inputs:
+    (path, meta, beams, decimation, x [n, beams, 1] float32, model, batch-1 model, fp32 outputs, error)."""
     import tensorflow as tf
     path = os.path.join(HERE, f"{name}.onnx")
     if not os.path.exists(path):
@@ -718,7 +725,6 @@ def process(name, scans, out_dir, log, use_tflm=True):
     beams = int(meta_float(meta, "tinylidar.scan.beams", path))
     decimation = int(meta_float(meta, "tinylidar.scan.decimation", path))
     x = model_inputs(scans, decimation, beams, path)
-    t0 = time.time()
 
     # Fresh Keras name counters, so the layer (and .tflite tensor) names do not depend on which models
     # this process converted before: the bytes of <name>_int8.tflite must not depend on --models.
@@ -732,6 +738,12 @@ def process(name, scans, out_dir, log, use_tflm=True):
         raise ReferenceError(f"{path}: Keras with the ONNX weights differs from onnxruntime by {keras_err:.3g} "
                              f"(> {KERAS_ONNX_TOLERANCE}) on {SCANS_PATH}")
     log(f"{name}: {beams} beams, decimation {decimation}, max |Keras - onnxruntime| {keras_err:.2e}")
+    return path, meta, beams, decimation, x, model, fixed, fp32, keras_err
+
+
+def process(name, scans, out_dir, log, use_tflm=True):
+    t0 = time.time()
+    path, meta, beams, decimation, x, model, fixed, fp32, keras_err = keras_for(name, scans, log)
 
     content = convert(fixed, x)
     again = convert(fixed, x)
@@ -861,6 +873,421 @@ def process(name, scans, out_dir, log, use_tflm=True):
     return report
 
 
+# ---------------------------------------------------------------------------------------------
+# Float-I/O fixture (issue 10 item 6): the int8 model with float input and output, as the paper's own
+# TLN_L_int8.tflite (QUANTIZE, the int8 network, TANH, DEQUANTIZE). Layout in models/quantized/FLOATIO.md.
+
+FLOATIO_MODEL = "tinylidarnet_l"
+FLOATIO_MAGIC = b"TLF32REF"
+FLOATIO_VERSION = 1
+FLOATIO_HEADER = 80
+
+
+def floatio_names(name=FLOATIO_MODEL):
+    return f"{name}_int8_floatio.tflite", f"{name}_int8_floatio_qdq.onnx", f"{name}_int8_floatio_litert_ref.bin"
+
+
+def single_op_model(content, builtin, length, quantization=None):
+    """The model cut down to its one `builtin` op (fb.BuiltinOperator), input and output widened to
+    [1, length]; `quantization` = (scale, zero point) replaces that of the op's int8 tensor (QUANTIZE's
+    output, DEQUANTIZE's input), to probe the kernel's arithmetic at other scales."""
+    import flatbuffers
+    from ai_edge_litert import schema_py_generated as fb
+    model = fb.ModelT.InitFromObj(fb.Model.GetRootAsModel(content, 0))
+    sg = model.subgraphs[0]
+
+    def code(op):
+        c = model.operatorCodes[op.opcodeIndex]
+        return c.builtinCode if c.builtinCode == builtin else c.deprecatedBuiltinCode
+    ops = [op for op in sg.operators if code(op) == builtin]
+    if len(ops) != 1:
+        raise ReferenceError(f"model has {len(ops)} ops of builtin code {builtin}, want 1")
+    op = ops[0]
+    sg.operators = [op]
+    sg.inputs, sg.outputs = [op.inputs[0]], [op.outputs[0]]
+    for t in (op.inputs[0], op.outputs[0]):
+        sg.tensors[t].shape = [1, length]
+        sg.tensors[t].shapeSignature = None
+    if quantization is not None:
+        t = op.outputs[0] if builtin == fb.BuiltinOperator.QUANTIZE else op.inputs[0]
+        sg.tensors[t].quantization.scale = [float(quantization[0])]
+        sg.tensors[t].quantization.zeroPoint = [int(quantization[1])]
+    model.signatureDefs = None
+    builder = flatbuffers.Builder(1024)
+    builder.Finish(model.Pack(builder), file_identifier=b"TFL3")
+    return bytes(builder.Output())
+
+
+def run_single(content, values):
+    """Runs a single_op_model on `values` (1-D), in both resolvers: {resolver: output 1-D}."""
+    out = {}
+    for resolver in ("ref", "default"):
+        it = interpreter(content, resolver)
+        it.set_tensor(it.get_input_details()[0]["index"], values.reshape(1, -1))
+        it.invoke()
+        out[resolver] = it.get_tensor(it.get_output_details()[0]["index"]).reshape(-1).copy()
+    return out
+
+
+def half_away(v):
+    return np.sign(v) * np.floor(np.abs(v) + v.dtype.type(0.5))
+
+
+# Candidate rules for QUANTIZE (float32 x -> int8), each clamped to [-128, 127] after adding z.
+QUANTIZE_RULES = {
+    # TFLite reference_ops::AffineQuantize: TfLiteRound(val / static_cast<float>(scale)), std::round
+    "f32_divide_round_half_away": lambda x, s, z: half_away(x / np.float32(s)),
+    "f32_divide_round_half_even": lambda x, s, z: np.rint(x / np.float32(s)),
+    "f64_divide_round_half_away": lambda x, s, z: half_away(x.astype(np.float64) / np.float64(np.float32(s))),
+    "f32_multiply_inverse_round_half_away": lambda x, s, z: half_away(x * (np.float32(1) / np.float32(s))),
+    "f32_multiply_inverse_round_half_even": lambda x, s, z: np.rint(x * (np.float32(1) / np.float32(s))),
+}
+
+# Candidate rules for DEQUANTIZE (int8 q -> float32).
+DEQUANTIZE_RULES = {
+    # TFLite reference_ops::Dequantize: static_cast<float>(double(scale) * (q - zero_point))
+    "f64_multiply_then_f32": lambda q, s, z: (np.float64(np.float32(s)) * (q.astype(np.int64) - z)).astype(np.float32),
+    "f32_multiply": lambda q, s, z: np.float32(s) * (q.astype(np.int64) - z).astype(np.float32),
+}
+
+
+def apply_quantize_rule(rule, x, s, z):
+    x = np.asarray(x, dtype=np.float32)
+    return np.clip(QUANTIZE_RULES[rule](x, s, z) + z, -128, 127).astype(np.int8)
+
+
+def dequantize(q, s, z):
+    """The DEQUANTIZE rule (both candidates give the same bits; see FLOATIO.md)."""
+    return DEQUANTIZE_RULES["f64_multiply_then_f32"](np.asarray(q), s, z)
+
+
+def bits_differ(a, b):
+    """Count of float32 values whose bit patterns differ."""
+    a = np.ascontiguousarray(a, dtype=np.float32).view(np.uint32)
+    b = np.ascontiguousarray(b, dtype=np.float32).view(np.uint32)
+    return int(np.count_nonzero(a != b))
+
+
+def quantize_probe(s):
+    """Float32 inputs on and next to the rounding ties (k + 0.5) * s, k = -140 .. 140 (both signs, beyond
+    the clamp), 3 ulps either side: where the QUANTIZE candidates part."""
+    k = np.arange(-140, 141, dtype=np.float32)
+    ties = (k + np.float32(0.5)) * np.float32(s)
+    vals = [ties]
+    up, down = ties.copy(), ties.copy()
+    for _ in range(3):
+        up, down = np.nextafter(up, np.float32(np.inf)), np.nextafter(down, np.float32(-np.inf))
+        vals += [up, down]
+    return np.concatenate(vals).astype(np.float32)
+
+
+def run_floatio(content, x):
+    """BUILTIN_REF on the float inputs x [n, beams, 1] (all tensors kept): float32 outputs [n, 2] and the
+    int8 QUANTIZE output [n, beams], TANH input [n, 2], TANH output [n, 2]; plus the default resolver's
+    float32 outputs [n, 2]."""
+    it = interpreter(content, "ref", preserve=True)
+    inp, out = it.get_input_details()[0], it.get_output_details()[0]
+    if inp["dtype"] != np.float32 or out["dtype"] != np.float32:
+        raise ReferenceError(f"float-I/O model has {np.dtype(inp['dtype']).name} input / "
+                             f"{np.dtype(out['dtype']).name} output, want float32 / float32")
+    qop, tanh = find_op(it, "QUANTIZE", last=False), find_op(it, "TANH")
+    if qop is None or tanh is None:
+        raise ReferenceError("float-I/O model has no QUANTIZE or no TANH op")
+    rows = {"out": [], "xq": [], "pre": [], "tanh": []}
+    for i in range(len(x)):
+        it.set_tensor(inp["index"], x[i:i + 1])
+        it.invoke()
+        rows["out"].append(it.get_tensor(out["index"]).reshape(-1).copy())
+        rows["xq"].append(it.get_tensor(int(qop["outputs"][0])).reshape(-1).copy())
+        rows["pre"].append(it.get_tensor(int(tanh["inputs"][0])).reshape(-1).copy())
+        rows["tanh"].append(it.get_tensor(int(tanh["outputs"][0])).reshape(-1).copy())
+    rows = {k: np.stack(v) for k, v in rows.items()}
+    it = interpreter(content, "default")
+    default = []
+    for i in range(len(x)):
+        it.set_tensor(it.get_input_details()[0]["index"], x[i:i + 1])
+        it.invoke()
+        default.append(it.get_tensor(it.get_output_details()[0]["index"]).reshape(-1).copy())
+    rows["default_out"] = np.stack(default)
+    return rows
+
+
+def floatio_quant(content):
+    """((input s, z), (TANH input s, z), (TANH output s, z)) of the float-I/O model."""
+    it = interpreter(content, "ref")
+    qop, tanh = find_op(it, "QUANTIZE", last=False), find_op(it, "TANH")
+    got = []
+    for t in (int(qop["outputs"][0]), int(tanh["inputs"][0]), int(tanh["outputs"][0])):
+        q = quant(it._get_tensor_details(t, 0))
+        if len(q["scales"]) != 1 or len(q["zero_points"]) != 1:
+            raise ReferenceError(f"float-I/O model: tensor {t} is not per-tensor quantized ({q})")
+        got.append((q["scales"][0], q["zero_points"][0]))
+    return tuple(got)
+
+
+def same_int8_network(floatio, int8io):
+    """Differences between the float-I/O model and the int8-I/O one from the ops between QUANTIZE and
+    DEQUANTIZE: op names, tensor shapes, dtypes, quantization, constant data. [] = the same network."""
+    a, b = interpreter(floatio, "ref"), interpreter(int8io, "ref")
+    ops_a = a._get_ops_details()
+    ops_b = b._get_ops_details()
+    names_a = [op["op_name"] for op in ops_a]
+    if names_a[:1] != ["QUANTIZE"] or names_a[-1:] != ["DEQUANTIZE"]:
+        return [f"float-I/O ops {names_a} do not start with QUANTIZE and end with DEQUANTIZE"]
+    inner = ops_a[1:-1]
+    if [op["op_name"] for op in inner] != [op["op_name"] for op in ops_b]:
+        return [f"ops {[op['op_name'] for op in inner]} vs {[op['op_name'] for op in ops_b]}"]
+    diffs = []
+    for oa, ob in zip(inner, ops_b):
+        for ta, tb in zip(list(oa["inputs"]) + list(oa["outputs"]), list(ob["inputs"]) + list(ob["outputs"])):
+            if (ta < 0) != (tb < 0):
+                diffs.append(f"op {oa['index']} {oa['op_name']}: tensor {ta} vs {tb}")
+                continue
+            if ta < 0:
+                continue
+            da, db = a._get_tensor_details(int(ta), 0), b._get_tensor_details(int(tb), 0)
+            if da["dtype"] != db["dtype"] or list(da["shape"]) != list(db["shape"]) or quant(da) != quant(db):
+                diffs.append(f"op {oa['index']} {oa['op_name']}: tensor {da['name']} shape / dtype / quantization")
+            elif int(ta) not in (int(t) for op in ops_a for t in op["outputs"]):  # a constant: compare its data
+                try:
+                    va, vb = a.get_tensor(int(ta)), b.get_tensor(int(tb))
+                except ValueError:
+                    continue  # the graph input's tensor holds no data before invoke
+                if va.tobytes() != vb.tobytes():
+                    diffs.append(f"op {oa['index']} {oa['op_name']}: constant {da['name']} data")
+    return diffs
+
+
+def write_floatio_bin(path, tflite_sha, x, rows, qp):
+    """Layout: models/quantized/FLOATIO.md (version 1, little-endian, no padding)."""
+    n, beams = x.shape[0], x.shape[1]
+    out_len = rows["out"].shape[1]
+    (s_in, z_in), (s_pre, z_pre), (s_t, z_t) = qp
+    header = FLOATIO_MAGIC + struct.pack("<IIII", FLOATIO_VERSION, n, beams, out_len)
+    header += struct.pack("<fififi", s_in, z_in, s_pre, z_pre, s_t, z_t)
+    header += bytes.fromhex(tflite_sha)
+    if len(header) != FLOATIO_HEADER:
+        raise ReferenceError(f"{path}: header is {len(header)} bytes, the layout says {FLOATIO_HEADER}")
+    with open(path, "wb") as f:
+        f.write(header)
+        f.write(np.ascontiguousarray(x.reshape(n, beams), dtype="<f4").tobytes())
+        f.write(np.ascontiguousarray(rows["out"], dtype="<f4").tobytes())
+        for k in ("xq", "pre", "tanh"):
+            f.write(np.ascontiguousarray(rows[k], dtype=np.int8).tobytes())
+
+
+def read_floatio_bin(path):
+    """Parses a `_floatio_litert_ref.bin` (FLOATIO.md); returns the header dict and the five sections."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if len(data) < FLOATIO_HEADER or data[:8] != FLOATIO_MAGIC:
+        raise ReferenceError(f"{path}: not a float-I/O reference file (magic {data[:8]!r}, {len(data)} bytes)")
+    version, n, in_len, out_len = struct.unpack_from("<4I", data, 8)
+    if version != FLOATIO_VERSION:
+        raise ReferenceError(f"{path}: version {version}, this script reads {FLOATIO_VERSION}")
+    s_in, z_in, s_pre, z_pre, s_t, z_t = struct.unpack_from("<fififi", data, 24)
+    size = FLOATIO_HEADER + n * (4 * in_len + 4 * out_len + in_len + 2 * out_len)
+    if len(data) != size:
+        raise ReferenceError(f"{path}: {len(data)} bytes, header says {size}")
+    o = FLOATIO_HEADER
+    sections = {}
+    for key, dtype, width in (("x", "<f4", in_len), ("out", "<f4", out_len), ("xq", np.int8, in_len),
+                              ("pre", np.int8, out_len), ("tanh", np.int8, out_len)):
+        count = n * width
+        sections[key] = np.frombuffer(data, dtype=dtype, count=count, offset=o).reshape(n, width)
+        o += count * np.dtype(dtype).itemsize
+    head = {"n": n, "in_len": in_len, "out_len": out_len, "input": (s_in, z_in), "tanh_input": (s_pre, z_pre),
+            "tanh_output": (s_t, z_t), "tflite_sha256": data[48:80].hex()}
+    return head, sections
+
+
+def run_qdq_float(onnx_path, x, optimized=True):
+    import onnxruntime as ort
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = 1
+    if not optimized:
+        opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL
+    sess = ort.InferenceSession(onnx_path, opts, providers=["CPUExecutionProvider"])
+    i = sess.get_inputs()[0]
+    if i.type != "tensor(float)":
+        raise ReferenceError(f"{onnx_path}: input {i.name} is {i.type}, want tensor(float) (a float-I/O conversion)")
+    return np.concatenate([sess.run(None, {i.name: x[k:k + 1]})[0].reshape(1, -1) for k in range(len(x))])
+
+
+def floatio(scans, out_dir, log, name=FLOATIO_MODEL):
+    """Converts `name` with float input and output (everything else as the int8 conversion), writes the
+    .tflite, its tf2onnx QDQ export and the LiteRT BUILTIN_REF rows, and measures how QUANTIZE and
+    DEQUANTIZE compute. Returns the report entry."""
+    t0 = time.time()
+    path, meta, beams, decimation, x, model, fixed, fp32, keras_err = keras_for(name, scans, log)
+    content = convert(fixed, x, int8_io=False)
+    again = convert(fixed, x, int8_io=False)
+    if content != again:
+        raise ReferenceError(f"{name}: two float-I/O conversions differ ({sha256_bytes(content)[:16]}.. vs "
+                             f"{sha256_bytes(again)[:16]}..): the fixture would not be reproducible")
+    int8io = convert(fixed, x, int8_io=True)
+    tflite_name, qdq_name, ref_name = floatio_names(name)
+    tflite_path = os.path.join(out_dir, tflite_name)
+    with open(tflite_path, "wb") as f:
+        f.write(content)
+    tflite_sha = sha256_bytes(content)
+    log(f"{name}: float-I/O conversion {len(content)} B, sha256 {tflite_sha[:16]}.., second conversion identical")
+    network_diffs = same_int8_network(content, int8io)
+    committed_int8 = os.path.join(out_dir, f"{name}_int8.tflite")
+    int8io_is_committed = os.path.exists(committed_int8) and sha256(committed_int8) == sha256_bytes(int8io)
+    log(f"{name}: between QUANTIZE and DEQUANTIZE the same network as the int8-I/O conversion: "
+        f"{'yes' if not network_diffs else 'NO: ' + '; '.join(network_diffs[:5])}; that conversion is "
+        f"{'byte-identical with' if int8io_is_committed else 'NOT the same bytes as'} {committed_int8}")
+
+    qp = floatio_quant(content)
+    (s_in, z_in), (s_pre, z_pre), (s_t, z_t) = qp
+    rows = run_floatio(content, x)
+    xr = x.reshape(len(x), -1)
+
+    # QUANTIZE: the candidates on the recorded scans (BUILTIN_REF, captured in the full model) and, on a
+    # cut-down QUANTIZE-only model in both resolvers, on and around every rounding tie.
+    from ai_edge_litert import schema_py_generated as fb
+    probe = quantize_probe(s_in)
+    q_single = run_single(single_op_model(content, fb.BuiltinOperator.QUANTIZE, len(probe)), probe)
+    q_scans = run_single(single_op_model(content, fb.BuiltinOperator.QUANTIZE, xr.size), xr.reshape(-1))
+    quantize_rules = {}
+    for rule in QUANTIZE_RULES:
+        want_scans, want_probe = apply_quantize_rule(rule, xr, s_in, z_in), apply_quantize_rule(rule, probe, s_in, z_in)
+        quantize_rules[rule] = {
+            "ref_full_model_on_scans": int(np.count_nonzero(want_scans != rows["xq"])),
+            **{f"{res}_quantize_only_on_scans": int(np.count_nonzero(want_scans.reshape(-1) != q_scans[res]))
+               for res in ("ref", "default")},
+            **{f"{res}_quantize_only_on_ties": int(np.count_nonzero(want_probe != q_single[res]))
+               for res in ("ref", "default")}}
+    # BUILTIN_REF is the reference the fixture is for; the default resolver's QUANTIZE (XNNPACK) is reported
+    readme_rule = {k: v for k, v in quantize_rules["f32_divide_round_half_away"].items() if k.startswith("ref_")}
+    if any(readme_rule.values()):
+        raise ReferenceError(f"{name}: BUILTIN_REF's QUANTIZE does not follow the README's input rule: {readme_rule}")
+    log(f"{name}: QUANTIZE mismatches per candidate rule (scans: {xr.size} values, ties probe: {probe.size}): "
+        + "; ".join(f"{r} {v}" for r, v in quantize_rules.items()))
+
+    # DEQUANTIZE: the candidates on the fixture's TANH outputs (both resolvers' float outputs; the default
+    # resolver's int8 TANH output is not visible, so it is compared through the value) and on a cut-down
+    # DEQUANTIZE-only model over all 256 int8 values at the model's scale and at non-power-of-two scales.
+    q256 = np.arange(-128, 128, dtype=np.int8)
+    scales = {"model (TANH output)": (s_t, z_t), "TANH input": (s_pre, z_pre), "input": (s_in, z_in),
+              "0.1 / -3": (0.1, -3), "1 / 3 / 5": (1.0 / 3.0, 5)}
+    dequantize_rules = {}
+    for rule, fn in DEQUANTIZE_RULES.items():
+        entry = {"ref_on_scans": bits_differ(fn(rows["tanh"], s_t, z_t), rows["out"])}
+        for label, (s, z) in scales.items():
+            got = run_single(single_op_model(content, fb.BuiltinOperator.DEQUANTIZE, 256, (s, z)), q256)
+            for res in ("ref", "default"):
+                entry[f"{res}_dequantize_only_256_at_{label}"] = bits_differ(fn(q256, np.float32(s), z), got[res])
+        dequantize_rules[rule] = entry
+    log(f"{name}: DEQUANTIZE bit mismatches per candidate rule: "
+        + "; ".join(f"{r} {v}" for r, v in dequantize_rules.items()))
+    if any(dequantize_rules["f64_multiply_then_f32"].values()):
+        raise ReferenceError(f"{name}: DEQUANTIZE does not follow double(scale) * (q - z) rounded to float32")
+
+    # the int8 fixture's rows: the same int8 inputs, TANH inputs and outputs?
+    vs_int8_fixture = None
+    int8_ref = os.path.join(out_dir, f"{name}_int8_litert_ref.bin")
+    if os.path.exists(int8_ref):
+        head8, rows8 = read_ref_bin(int8_ref)
+        o = head8["in_len"]
+        vs_int8_fixture = {
+            "file": os.path.basename(int8_ref),
+            "int8_inputs_differing": int(np.count_nonzero(rows8[:, :o] != rows["xq"])),
+            "int8_outputs_differing": int(np.count_nonzero(rows8[:, o:o + head8["out_len"]] != rows["tanh"])),
+            "pre_tanh_differing": int(np.count_nonzero(rows8[:, o + head8["out_len"]:] != rows["pre"]))}
+        log(f"{name}: float-I/O BUILTIN_REF int8 values vs {int8_ref}: {vs_int8_fixture}")
+
+    default_diff = bits_differ(rows["default_out"], rows["out"])
+    steps = np.abs(np.round((rows["default_out"].astype(np.float64) - rows["out"]) / s_t)).astype(int)
+    log(f"{name}: default resolver vs BUILTIN_REF float outputs: {default_diff}/{rows['out'].size} differ")
+
+    write_floatio_bin(os.path.join(out_dir, ref_name), tflite_sha, x, rows, qp)
+    qdq_path = os.path.join(out_dir, qdq_name)
+    qdq_proto, qdq_ops = tf2onnx_qdq(tflite_path, qdq_path)
+    with tempfile.TemporaryDirectory() as tmp:
+        again_path = os.path.join(tmp, qdq_name)
+        tf2onnx_qdq(tflite_path, again_path)
+        qdq_reproducible = sha256(again_path) == sha256(qdq_path)
+    qdq = {}
+    for label, optimized in (("ort_optimized", True), ("ort_no_optimization", False)):
+        got = run_qdq_float(qdq_path, x, optimized)
+        qdq[label] = {"bit_identical_values": rows["out"].size - bits_differ(got, rows["out"]),
+                      "values": int(rows["out"].size),
+                      "max_abs_difference": float(np.max(np.abs(got.astype(np.float64) - rows["out"])))}
+    log(f"{name}: float-I/O QDQ ONNX ({', '.join(qdq_ops)}), reproducible {qdq_reproducible}, onnxruntime vs "
+        f"BUILTIN_REF: {qdq}")
+    log(f"{name}: float-I/O fixture done in {time.time() - t0:.0f} s")
+    return {
+        "model": name, "onnx_sha256": sha256(path),
+        "tflite": tflite_name, "tflite_sha256": tflite_sha, "tflite_bytes": len(content),
+        "conversion_reproducible": True,
+        "ops": [op["op_name"] for op in interpreter(content, "ref")._get_ops_details()],
+        "int8_network_differences_vs_int8_io": network_diffs,
+        "int8_io_conversion_is_committed_file": int8io_is_committed,
+        "quantization": {"input": {"scale": s_in, "zero_point": z_in},
+                         "tanh_input": {"scale": s_pre, "zero_point": z_pre},
+                         "tanh_output": {"scale": s_t, "zero_point": z_t}},
+        "quantize_rule_mismatches": quantize_rules, "quantize_tie_probe_values": int(probe.size),
+        "dequantize_rule_bit_mismatches": dequantize_rules,
+        "vs_int8_fixture": vs_int8_fixture,
+        "default_vs_ref": {"values_differing": default_diff, "values": int(rows["out"].size),
+                           "step_histogram": {str(k): int(v) for k, v in zip(*np.unique(steps, return_counts=True))}},
+        "accuracy_vs_fp32": {"builtin_ref": physical_errors(rows["tanh"], (s_t, z_t), fp32, meta, path)},
+        "litert_ref": ref_name, "litert_ref_bytes": os.path.getsize(os.path.join(out_dir, ref_name)),
+        "litert_ref_sha256": sha256(os.path.join(out_dir, ref_name)),
+        "qdq_onnx": qdq_name, "qdq_onnx_sha256": sha256(qdq_path), "qdq_onnx_bytes": os.path.getsize(qdq_path),
+        "qdq_reproducible": qdq_reproducible, "qdq_ops": qdq_ops, "qdq_vs_litert_ref": qdq,
+    }
+
+
+def verify_floatio(out_dir, scans, log, name=FLOATIO_MODEL):
+    """--verify for the float-I/O fixture: header sha256 = the .tflite's, stored inputs = the preprocessed
+    recorded scans (bit for bit), stored int8 inputs = the README rule, LiteRT BUILTIN_REF on the stored
+    float inputs reproduces every stored value (float outputs bit for bit), and the float outputs are the
+    int8 TANH outputs dequantized. Returns the number of failed checks."""
+    tflite_name, qdq_name, ref_name = floatio_names(name)
+    paths = [os.path.join(out_dir, f) for f in (tflite_name, qdq_name, ref_name)]
+    for p in paths:
+        if not os.path.exists(p):
+            raise ReferenceError(f"{p}: missing; run models/tflite_int8.py --floatio")
+    tflite_path, qdq_path, ref_path = paths
+    head, sec = read_floatio_bin(ref_path)
+    with open(tflite_path, "rb") as f:
+        content = f.read()
+    problems = []
+    if head["tflite_sha256"] != sha256_bytes(content):
+        problems.append(f"header sha256 {head['tflite_sha256'][:16]}.. is not {tflite_path}'s {sha256_bytes(content)[:16]}..")
+    _, meta = onnx_metadata(os.path.join(HERE, f"{name}.onnx"))
+    decimation = int(meta_float(meta, "tinylidar.scan.decimation", name))
+    x = model_inputs(scans, decimation, head["in_len"], ref_path)
+    if bits_differ(x.reshape(head["n"], -1), sec["x"]):
+        problems.append(f"{bits_differ(x.reshape(head['n'], -1), sec['x'])} stored float inputs differ from the recorded scans")
+    if not np.array_equal(apply_quantize_rule("f32_divide_round_half_away", sec["x"], *head["input"]), sec["xq"]):
+        problems.append("stored int8 inputs are not the float inputs quantized by the README rule")
+    if floatio_quant(content) != (head["input"], head["tanh_input"], head["tanh_output"]):
+        problems.append(f"header quantization {head['input']} {head['tanh_input']} {head['tanh_output']} is not the "
+                        f".tflite's {floatio_quant(content)}")
+    rows = run_floatio(content, np.ascontiguousarray(sec["x"].reshape(head["n"], head["in_len"], 1), dtype=np.float32))
+    if bits_differ(rows["out"], sec["out"]):
+        problems.append(f"BUILTIN_REF float outputs differ from the stored ones in {bits_differ(rows['out'], sec['out'])} values")
+    for key in ("xq", "pre", "tanh"):
+        if not np.array_equal(rows[key], sec[key]):
+            problems.append(f"BUILTIN_REF {key} values differ from the stored ones")
+    if bits_differ(dequantize(sec["tanh"], *head["tanh_output"]), sec["out"]):
+        problems.append("stored float outputs are not the stored int8 TANH outputs dequantized")
+    import onnx
+    proto = onnx.load(qdq_path)
+    if proto.graph.input[0].type.tensor_type.elem_type != onnx.TensorProto.FLOAT:
+        problems.append(f"{qdq_path}: input is not float")
+    for p in problems:
+        log(f"FAIL {ref_path}: {p}")
+    if not problems:
+        log(f"ok   {ref_path}: {head['n']} rows reproduce (sha256, float inputs, int8 inputs, TANH in / out, "
+            "float outputs bit for bit)")
+    return len(problems)
+
+
 def print_table(models, log):
     log("")
     log("int8 vs fp32 (onnxruntime) on the 400 recorded scans; default = LiteRT default resolver (XNNPACK), "
@@ -972,6 +1399,8 @@ def verify(out_dir, names, log, with_tflm=True):
                   and np.array_equal(t_pre, t_rows[:, o + t_head["out_len"]:]))
             log(f"{'ok  ' if ok else 'FAIL'} {tflm_path}: TFLM {'reproduces' if ok else 'does not reproduce'} the rows")
             failures += 0 if ok else 1
+    if FLOATIO_MODEL in names:
+        failures += verify_floatio(out_dir, scans, log)
     return failures
 
 
@@ -1034,7 +1463,7 @@ def markdown(report, out_dir):
 def versions():
     import importlib.metadata as md
     out = {}
-    for pkg in ("tensorflow-cpu", "ai-edge-litert", "tf2onnx", "onnx", "onnxruntime", "numpy", "mcap", "mcap-ros2-support"):
+    for pkg in ("tensorflow-cpu", "keras", "ai-edge-litert", "tf2onnx", "onnx", "onnxruntime", "numpy", "mcap", "mcap-ros2-support"):
         try:
             out[pkg] = md.version(pkg)
         except md.PackageNotFoundError:
@@ -1050,6 +1479,8 @@ def main():
                         help="only re-check the written _litert_ref.bin fixtures against LiteRT (fast, converts nothing)")
     parser.add_argument("--markdown", action="store_true",
                         help="only print the README tables from the written report and files, convert nothing")
+    parser.add_argument("--floatio", action="store_true",
+                        help=f"only (re)make the float-I/O fixture of {FLOATIO_MODEL} (also part of the full run)")
     parser.add_argument("--no-tflm", action="store_true",
                         help="skip the TensorFlow Lite Micro comparison and _tflm_ref.bin (needs /opt/tflmvenv)")
     parser.add_argument("--tflm-worker", nargs=4, metavar=("TFLITE", "IN_NPY", "OUT_NPZ", "PRE_TENSOR"),
@@ -1083,20 +1514,27 @@ def main():
 
     try:
         scans = load_scans()
-        models = {}
+        models, floatio_entry = {}, None
         report_path = os.path.join(args.out, "tflite_int8_report.json")
-        if os.path.exists(report_path) and set(args.models) != set(ALL_MODELS):
+        if os.path.exists(report_path) and (args.floatio or set(args.models) != set(ALL_MODELS)):
             with open(report_path) as f:
-                models = json.load(f).get("models", {})  # keep the other models' entries
-        for name in args.models:
-            models[name] = process(name, scans, args.out, log, use_tflm=not args.no_tflm)
-        models = {k: models[k] for k in ALL_MODELS if k in models}
+                old = json.load(f)
+            models = old.get("models", {})  # keep the other models' entries
+            floatio_entry = old.get("floatio")
+        if not args.floatio:
+            for name in args.models:
+                models[name] = process(name, scans, args.out, log, use_tflm=not args.no_tflm)
+            models = {k: models[k] for k in ALL_MODELS if k in models}
+        if args.floatio or FLOATIO_MODEL in args.models:
+            floatio_entry = floatio(scans, args.out, log)
     except ReferenceError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
     report = {"scans": {"file": os.path.relpath(SCANS_PATH, os.path.dirname(HERE)), "sha256": sha256(SCANS_PATH),
                         "count": int(len(scans)), "clip_m": [0.0, RANGE_MAX_M]},
               "versions": versions(), "models": models}
+    if floatio_entry is not None:
+        report["floatio"] = floatio_entry
     with open(report_path, "w") as f:
         json.dump(report, f, indent=1)
         f.write("\n")
