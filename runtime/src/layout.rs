@@ -26,8 +26,9 @@ impl BeamLayout {
     /// Smallest accepted `|angle_increment_rad|` (about 0.0006 degrees).
     pub const MIN_INCREMENT_RAD: f32 = 1.0e-5;
 
-    /// Hokuyo UST-10LX, the model's layout: 1081 beams, -135 deg to +135 deg in 0.25 deg steps.
-    pub const HOKUYO_UST10LX: BeamLayout = BeamLayout::from_degrees(1081, -135.0, 0.25);
+    /// Hokuyo UST-10LX, the model's layout: 1081 beams, -135 deg to +135 deg in 0.25 deg steps
+    /// ([`contract::HOKUYO_UST10LX`](crate::contract::HOKUYO_UST10LX) in `f32`).
+    pub const HOKUYO_UST10LX: BeamLayout = crate::contract::HOKUYO_UST10LX.layout();
     /// SICK TiM571-style layout: 811 beams, -135 deg to +135 deg in 1/3 deg steps.
     pub const SICK_TIM571: BeamLayout = BeamLayout::from_degrees(811, -135.0, 1.0 / 3.0);
     /// f1tenth_gym's simulated lidar: 1080 beams over a 4.7 rad field of view centred ahead

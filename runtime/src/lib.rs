@@ -75,6 +75,14 @@
 //! # }
 //! ```
 //!
+//! # Model contract
+//!
+//! What a model declares (scan layout, clip distance, input scale, output maps), the metadata
+//! keys that carry it, their defaults and the Hokuyo UST-10LX layout are defined once in
+//! [`mod@contract`]; [`model_contract!`] reads a generated module's constants back into a
+//! [`ModelContract`], whose [`ModelContract::scan_config`] and [`ModelContract::command_config`]
+//! configure the two sides above.
+//!
 //! # Features
 //!
 //! `defmt`: derives `defmt::Format` for the error, report and config types.
@@ -95,6 +103,7 @@
 )]
 
 pub mod command;
+pub mod contract;
 pub mod error;
 pub mod filter;
 pub mod layout;
@@ -106,6 +115,7 @@ pub use command::{
     map_outputs, Command, CommandConfig, CommandMapper, CommandOutput, LinearMap,
     DEFAULT_SCAN_TIMEOUT_US, DEFAULT_SPEED_MAX_MPS, DEFAULT_SPEED_MIN_MPS, STEERING_LIMIT_RAD,
 };
+pub use contract::{ModelContract, Sensor};
 pub use error::{Channel, CommandError, FailSafe, LayoutRole, ScanError};
 pub use filter::{clip, clip_range, interpolate_invalid, is_valid_range};
 pub use layout::BeamLayout;

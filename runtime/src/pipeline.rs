@@ -6,8 +6,9 @@ use crate::layout::BeamLayout;
 use crate::median::TemporalMedian;
 use crate::resample::{check_resample, resample_strided, BeamMapping};
 
-/// Clip distance the TinyLidarNet models were trained with, metres.
-pub const DEFAULT_RANGE_MAX_M: f32 = 10.0;
+/// Clip distance the TinyLidarNet models were trained with, metres (the Hokuyo's range,
+/// [`contract::default::RANGE_MAX_M`](crate::contract::default::RANGE_MAX_M)).
+pub const DEFAULT_RANGE_MAX_M: f32 = crate::contract::default::RANGE_MAX_M as f32;
 
 /// Value given to model beams outside the sensor's field of view.
 #[derive(Debug, Clone, Copy, PartialEq)]
