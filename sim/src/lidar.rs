@@ -15,6 +15,7 @@
 
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
+use tinylidar_runtime::contract::HOKUYO_UST10LX;
 
 use crate::error::SimError;
 use crate::map::DistanceMap;
@@ -34,12 +35,12 @@ pub struct LidarConfig {
     pub mount_offset_m: f64,
 }
 
-/// Hokuyo UST-10LX beam count.
-pub const UST10LX_BEAMS: usize = 1081;
+/// Hokuyo UST-10LX beam count (the model contract's sensor, `tinylidar_runtime::contract`).
+pub const UST10LX_BEAMS: usize = HOKUYO_UST10LX.beams;
 /// Hokuyo UST-10LX field of view, rad (270 deg).
-pub const UST10LX_FOV_RAD: f64 = 270.0 * std::f64::consts::PI / 180.0;
+pub const UST10LX_FOV_RAD: f64 = HOKUYO_UST10LX.fov_rad();
 /// Hokuyo UST-10LX maximum range, m.
-pub const UST10LX_MAX_RANGE_M: f64 = 10.0;
+pub const UST10LX_MAX_RANGE_M: f64 = HOKUYO_UST10LX.range_max_m;
 /// Lidar offset ahead of `base_link` used by f1tenth_gym_ros (`scan_distance_to_base_link`), m.
 pub const F1TENTH_LIDAR_OFFSET_M: f64 = 0.275;
 /// f1tenth_gym's default scan noise, m.
@@ -90,6 +91,12 @@ impl LidarConfig {
     /// Angle of the first beam relative to the heading, rad.
     pub fn angle_min_rad(&self) -> f64 {
         -self.fov_rad / 2.0
+    }
+
+    /// The beam layout in `f32`, as a driver builds it from the `LaserScan` message
+    /// (`angle_min`, `angle_increment`) for the runtime's scan pipeline.
+    pub fn layout(&self) -> tinylidar_runtime::BeamLayout {
+        tinylidar_runtime::BeamLayout::new(self.num_beams, self.angle_min_rad() as f32, self.angle_increment_rad() as f32)
     }
 
     fn validate(&self) -> Result<(), SimError> {
@@ -357,10 +364,19 @@ mod tests {
     }
 
     #[test]
+    fn default_layout_is_the_model_contracts_hokuyo() {
+        // The simulated scan must reach the runtime's pipeline in the model's own layout, so the
+        // resampling step passes it through bit for bit.
+        let layout = LidarConfig::default().layout();
+        assert_eq!(layout, tinylidar_runtime::BeamLayout::HOKUYO_UST10LX);
+        assert_eq!(UST10LX_FOV_RAD, 270.0 * std::f64::consts::PI / 180.0);
+    }
+
+    #[test]
     fn ranges_in_a_square_room_match_geometry() {
         let map = room();
         let cfg = LidarConfig {
-            num_beams: 1081,
+            num_beams: UST10LX_BEAMS,
             fov_rad: UST10LX_FOV_RAD,
             max_range_m: 20.0,
             noise_sigma_m: 0.0,

@@ -13,8 +13,8 @@ use crate::error::SimError;
 use crate::lidar::{Lidar, LidarConfig};
 use crate::track::Track;
 
-/// Control period of the paper's setup (40 Hz), seconds.
-pub const CONTROL_PERIOD_S: f64 = 0.025;
+/// Control period of the paper's setup, seconds: one command per Hokuyo scan (40 Hz, 0.025 s).
+pub const CONTROL_PERIOD_S: f64 = 1.0 / tinylidar_runtime::contract::HOKUYO_UST10LX.scan_hz;
 
 /// A driving command: desired steering angle and speed (what f1tenth_gym's `step` takes).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
