@@ -124,7 +124,8 @@ fn compile_prequantized(root: &Path, out: &Path, modules: &mut String) -> String
 fn write_entry(table: &mut String, name: &str, model: &Path) {
     writeln!(
         table,
-        "    CompiledModel {{ name: {name:?}, onnx: {onnx:?}, input_len: {name}::INPUT_LEN, output_len: {name}::OUTPUT_LEN, predict: |scan, out| {{ \
+        "    CompiledModel {{ name: {name:?}, onnx: {onnx:?}, input_len: {name}::INPUT_LEN, output_len: {name}::OUTPUT_LEN, \
+         contract: tinylidar_runtime::model_contract!({name}), predict: |scan, out| {{ \
          let scan: &[f32; {name}::INPUT_LEN] = scan.try_into().expect(\"scan length is INPUT_LEN\"); \
          let mut scratch = Box::new({name}::Scratch::new()); \
          out.copy_from_slice(&{name}::predict(scan, &mut scratch)); }}, \
@@ -143,6 +144,7 @@ fn write_int8_entry(table: &mut String, name: &str, int8_name: &str, model: &Pat
     writeln!(
         table,
         "    CompiledInt8Model {{ name: {name:?}, onnx: {onnx:?}, input_len: {m}::INPUT_LEN, output_len: {m}::OUTPUT_LEN, arena_bytes: {m}::ARENA_BYTES, \
+         contract: tinylidar_runtime::model_contract!({m}), \
          predict: |scan, out| {{ \
          let scan: &[f32; {m}::INPUT_LEN] = scan.try_into().expect(\"scan length is INPUT_LEN\"); \
          let mut scratch = Box::new({m}::Scratch::new()); \

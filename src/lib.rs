@@ -3,8 +3,6 @@
 //! `build.rs` runs the tinylidar compiler over `models/*.onnx` (and the tiny test model); this crate
 //! includes the generated Rust so `tests/` and `examples/` can call it next to tract.
 
-pub mod eval;
-
 /// A generated module seen through one uniform, test-friendly interface.
 pub struct CompiledModel {
     /// Module name (`tinylidarnet_l`).
@@ -15,6 +13,9 @@ pub struct CompiledModel {
     pub input_len: usize,
     /// Output values.
     pub output_len: usize,
+    /// The model contract the module declares (its `SCAN_*`, `INPUT_SCALE`, `STEERING_*`,
+    /// `SPEED_*` constants).
+    pub contract: tinylidar_runtime::ModelContract,
     /// Calls the generated `predict` with a fresh scratch; `scan.len()` must be `input_len` and
     /// `out.len()` must be `output_len`.
     pub predict: fn(scan: &[f32], out: &mut [f32]),
@@ -46,6 +47,8 @@ pub struct CompiledInt8Model {
     pub input_len: usize,
     pub output_len: usize,
     pub arena_bytes: usize,
+    /// The model contract the module declares (its metadata constants).
+    pub contract: tinylidar_runtime::ModelContract,
     /// The generated `predict` (f32 in, dequantized + activated f32 out), fresh scratch.
     pub predict: fn(scan: &[f32], out: &mut [f32]),
     /// The generated `predict_quantized` (int8 in, raw int8 out), fresh scratch.

@@ -5,29 +5,16 @@
 //! constants beside the model, so a driver configures its preprocessing and command mapping from
 //! the generated module instead of repeating numbers by hand.
 //!
-//! | key | meaning | default when absent |
-//! |---|---|---|
-//! | `tinylidar.scan.beams` | beams the model takes | the model's input length |
-//! | `tinylidar.scan.decimation` | every n-th beam of a 1081-beam Hokuyo scan | 1081 / 541 / 271 beams -> 1 / 2 / 4, else 1 |
-//! | `tinylidar.scan.angle_min_rad` | angle of the first beam | -135 deg |
-//! | `tinylidar.scan.angle_increment_rad` | angle between model beams | 0.25 deg x decimation |
-//! | `tinylidar.scan.range_max_m` | ranges are clipped here | 10 |
-//! | `tinylidar.input.scale` | the network's input is range x scale | 1 |
-//! | `tinylidar.output.steering.offset` / `.scale` | steering_rad = offset + scale x output 0 | 0 / 1 |
-//! | `tinylidar.output.speed.offset` / `.scale` | speed_mps = offset + scale x output 1 | 0 / 1 |
+//! The keys, their defaults and the Hokuyo UST-10LX layout are the runtime's model contract
+//! ([`tinylidar_runtime::contract`], which has the table); this module parses, checks and
+//! records where each value came from.
 //!
 //! Other `tinylidar.*` keys are rejected (a typo must not silently fall back to a default); keys
 //! outside the `tinylidar.` namespace are kept in the report but otherwise ignored.
 
 use std::fmt;
 
-/// Hokuyo UST-10LX: the sensor layout the paper's models were trained on.
-pub const HOKUYO_BEAMS: usize = 1081;
-pub const HOKUYO_ANGLE_MIN_RAD: f64 = -135.0 * std::f64::consts::PI / 180.0;
-pub const HOKUYO_ANGLE_INCREMENT_RAD: f64 = 0.25 * std::f64::consts::PI / 180.0;
-pub const DEFAULT_RANGE_MAX_M: f64 = 10.0;
-
-const PREFIX: &str = "tinylidar.";
+use tinylidar_runtime::contract::{default, key, ModelContract};
 
 /// Where a metadata value came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -87,21 +74,9 @@ pub enum MetadataError {
     Syntax(String),
 }
 
-/// Every key this module understands.
-pub const KNOWN_KEYS: &[&str] = &[
-    "tinylidar.scan.beams",
-    "tinylidar.scan.decimation",
-    "tinylidar.scan.angle_min_rad",
-    "tinylidar.scan.angle_increment_rad",
-    "tinylidar.scan.range_max_m",
-    "tinylidar.input.scale",
-    "tinylidar.output.steering.offset",
-    "tinylidar.output.steering.scale",
-    "tinylidar.output.speed.offset",
-    "tinylidar.output.speed.scale",
-    // Informational: carried through to the report.
-    "tinylidar.training.data",
-];
+/// Every key this module understands: the contract's and the informational
+/// `tinylidar.training.data` (carried through to the report).
+pub const KNOWN_KEYS: &[&str] = &key::KNOWN;
 
 impl Metadata {
     /// Builds the metadata for a model with `input_len` beams from its `metadata_props` and
@@ -109,63 +84,100 @@ impl Metadata {
     pub fn resolve(input_len: usize, model: &[(String, String)], overrides: &[(String, String)]) -> Result<Metadata, MetadataError> {
         let mut given: Vec<(String, String, Origin)> = Vec::new();
         let mut other = Vec::new();
-        for (key, value) in model {
-            if key.starts_with(PREFIX) {
-                given.push((key.clone(), value.clone(), Origin::Model));
+        for (name, value) in model {
+            if name.starts_with(key::PREFIX) {
+                given.push((name.clone(), value.clone(), Origin::Model));
             } else {
-                other.push((key.clone(), value.clone()));
+                other.push((name.clone(), value.clone()));
             }
         }
-        for (key, value) in overrides {
-            given.push((key.clone(), value.clone(), Origin::CommandLine));
+        for (name, value) in overrides {
+            given.push((name.clone(), value.clone(), Origin::CommandLine));
         }
-        for (key, _, origin) in &given {
-            if !KNOWN_KEYS.contains(&key.as_str()) {
-                return Err(MetadataError::UnknownKey { key: key.clone(), origin: origin.to_string(), known: KNOWN_KEYS.join(", ") });
+        for (name, _, origin) in &given {
+            if !KNOWN_KEYS.contains(&name.as_str()) {
+                return Err(MetadataError::UnknownKey { key: name.clone(), origin: origin.to_string(), known: KNOWN_KEYS.join(", ") });
             }
         }
-        let lookup = |key: &str| given.iter().rev().find(|(k, _, _)| k == key);
-        let float = |key: &str, default: f64| -> Result<Entry<f64>, MetadataError> {
-            match lookup(key) {
-                None => Ok(Entry { value: default, origin: Origin::Default }),
+        let lookup = |name: &str| given.iter().rev().find(|(k, _, _)| k == name);
+        let float = |name: &str, fallback: f64| -> Result<Entry<f64>, MetadataError> {
+            match lookup(name) {
+                None => Ok(Entry { value: fallback, origin: Origin::Default }),
                 Some((k, v, origin)) => match v.trim().parse::<f64>() {
                     Ok(x) if x.is_finite() => Ok(Entry { value: x, origin: *origin }),
                     _ => Err(value_error(k, v, *origin, "not a finite number")),
                 },
             }
         };
-        let count = |key: &str, default: usize| -> Result<Entry<usize>, MetadataError> {
-            match lookup(key) {
-                None => Ok(Entry { value: default, origin: Origin::Default }),
+        let count = |name: &str, fallback: usize| -> Result<Entry<usize>, MetadataError> {
+            match lookup(name) {
+                None => Ok(Entry { value: fallback, origin: Origin::Default }),
                 Some((k, v, origin)) => match v.trim().parse::<usize>() {
                     Ok(n) if n > 0 => Ok(Entry { value: n, origin: *origin }),
                     _ => Err(value_error(k, v, *origin, "not a positive whole number")),
                 },
             }
         };
-        let default_decimation = (1..=4).find(|step| (HOKUYO_BEAMS - 1) / step + 1 == input_len).unwrap_or(1);
-        let beams = count("tinylidar.scan.beams", input_len)?;
+        let beams = count(key::SCAN_BEAMS, input_len)?;
         if beams.value != input_len {
-            return Err(value_error("tinylidar.scan.beams", &beams.value.to_string(), beams.origin, &format!("the model's input has {input_len} values")));
+            return Err(value_error(key::SCAN_BEAMS, &beams.value.to_string(), beams.origin, &format!("the model's input has {input_len} values")));
         }
-        let decimation = count("tinylidar.scan.decimation", default_decimation)?;
+        let decimation = count(key::SCAN_DECIMATION, default::decimation(input_len))?;
         let metadata = Metadata {
             beams,
             decimation,
-            angle_min_rad: float("tinylidar.scan.angle_min_rad", HOKUYO_ANGLE_MIN_RAD)?,
-            angle_increment_rad: float("tinylidar.scan.angle_increment_rad", HOKUYO_ANGLE_INCREMENT_RAD * decimation.value as f64)?,
-            range_max_m: float("tinylidar.scan.range_max_m", DEFAULT_RANGE_MAX_M)?,
-            input_scale: float("tinylidar.input.scale", 1.0)?,
-            steering: LinearMap { offset: float("tinylidar.output.steering.offset", 0.0)?, scale: float("tinylidar.output.steering.scale", 1.0)? },
-            speed: LinearMap { offset: float("tinylidar.output.speed.offset", 0.0)?, scale: float("tinylidar.output.speed.scale", 1.0)? },
+            angle_min_rad: float(key::SCAN_ANGLE_MIN_RAD, default::ANGLE_MIN_RAD)?,
+            angle_increment_rad: float(key::SCAN_ANGLE_INCREMENT_RAD, default::angle_increment_rad(decimation.value))?,
+            range_max_m: float(key::SCAN_RANGE_MAX_M, default::RANGE_MAX_M)?,
+            input_scale: float(key::INPUT_SCALE, default::INPUT_SCALE)?,
+            steering: LinearMap {
+                offset: float(key::STEERING_OFFSET, f64::from(default::STEERING.offset))?,
+                scale: float(key::STEERING_SCALE, f64::from(default::STEERING.scale))?,
+            },
+            speed: LinearMap {
+                offset: float(key::SPEED_OFFSET, f64::from(default::SPEED.offset))?,
+                scale: float(key::SPEED_SCALE, f64::from(default::SPEED.scale))?,
+            },
             other,
         };
-        for (entry, key) in [(metadata.range_max_m, "tinylidar.scan.range_max_m"), (metadata.angle_increment_rad, "tinylidar.scan.angle_increment_rad")] {
+        for (entry, name) in [(metadata.range_max_m, key::SCAN_RANGE_MAX_M), (metadata.angle_increment_rad, key::SCAN_ANGLE_INCREMENT_RAD)] {
             if entry.value <= 0.0 {
-                return Err(value_error(key, &entry.value.to_string(), entry.origin, "must be positive"));
+                return Err(value_error(name, &entry.value.to_string(), entry.origin, "must be positive"));
             }
         }
         Ok(metadata)
+    }
+
+    /// The values as the runtime's [`ModelContract`], in `f32` as the generated module's constants
+    /// hold them (the same `as f32` rounding the code generator prints).
+    pub fn contract(&self) -> ModelContract {
+        ModelContract::from_values(
+            self.beams.value,
+            self.decimation.value,
+            self.angle_min_rad.value as f32,
+            self.angle_increment_rad.value as f32,
+            self.range_max_m.value as f32,
+            self.input_scale.value as f32,
+            tinylidar_runtime::LinearMap::new(self.steering.offset.value as f32, self.steering.scale.value as f32),
+            tinylidar_runtime::LinearMap::new(self.speed.offset.value as f32, self.speed.scale.value as f32),
+        )
+    }
+
+    /// The contract keys that took their default (the model and command line gave none).
+    pub fn defaulted_keys(&self) -> Vec<&'static str> {
+        let origins = [
+            self.beams.origin,
+            self.decimation.origin,
+            self.angle_min_rad.origin,
+            self.angle_increment_rad.origin,
+            self.range_max_m.origin,
+            self.input_scale.origin,
+            self.steering.offset.origin,
+            self.steering.scale.origin,
+            self.speed.offset.origin,
+            self.speed.scale.origin,
+        ];
+        key::CONTRACT.into_iter().zip(origins).filter(|(_, origin)| *origin == Origin::Default).map(|(k, _)| k).collect()
     }
 
     /// True when every value is a default (the model carried no tinylidar metadata).
@@ -215,6 +227,20 @@ mod tests {
         assert!((m.angle_min_rad.value + 135f64.to_radians()).abs() < 1e-12);
         assert_eq!(Metadata::resolve(271, &[], &[]).expect("defaults").decimation.value, 4);
         assert_eq!(Metadata::resolve(100, &[], &[]).expect("defaults").decimation.value, 1);
+    }
+
+    #[test]
+    fn defaults_are_the_runtime_contract() {
+        // The compiler resolves in f64; the runtime builds its defaults in f32 from the same
+        // contract: both must give the constants a generated module prints, bit for bit.
+        for beams in [1081, 541, 361, 271, 100] {
+            let m = Metadata::resolve(beams, &[], &[]).expect("defaults");
+            assert_eq!(m.contract(), ModelContract::defaults_for(beams), "{beams} beams");
+            assert_eq!(m.defaulted_keys(), key::CONTRACT.to_vec());
+        }
+        let m = Metadata::resolve(271, &props(&[("tinylidar.output.speed.scale", "8")]), &[]).expect("resolves");
+        assert_eq!(m.contract().speed, tinylidar_runtime::LinearMap::new(0.0, 8.0));
+        assert!(!m.defaulted_keys().contains(&key::SPEED_SCALE));
     }
 
     #[test]

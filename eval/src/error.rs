@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use tinylidar_compile::check::CheckError;
 use tinylidar_compile::import::ImportError;
+use tinylidar_compile::metadata::MetadataError;
 use tinylidar_runtime::{CommandError, ScanError};
 use tinylidar_sim::SimError;
 
@@ -52,7 +53,15 @@ pub enum EvalError {
     /// tract could not load or run the model (the error names the file).
     #[error(transparent)]
     Tract(#[from] CheckError),
-    /// A `tinylidar.*` metadata value is malformed or inconsistent with the model.
+    /// The compiler's metadata module rejected a `tinylidar.*` key or value (it names both).
+    #[error("{model}: {source}")]
+    ModelMetadata {
+        /// The model file.
+        model: PathBuf,
+        /// The compiler's reason.
+        source: MetadataError,
+    },
+    /// A `tinylidar.*` metadata value does not fit the closed loop.
     #[error("{model}: metadata `{key}` = `{value}`: {reason}")]
     Metadata {
         /// The model file.

@@ -10,7 +10,7 @@
 //! Model policies preprocess and map outputs with `tinylidar-runtime`, the code a driver runs
 //! ([`model`]). Results: [`run`] (per run and per cell), [`report`] (table, JSON, compiled vs
 //! tract), [`svg`] (trajectory and speed plots). The CLI is `src/bin/eval.rs`
-//! (`tinylidar-eval`).
+//! (`tinylidar-eval`). The generated modules come from the root `tinylidar` package.
 
 pub mod error;
 pub mod model;
@@ -24,8 +24,8 @@ pub use policy::PolicySpec;
 pub use report::Report;
 pub use run::{EvalConfig, LoadedTrack};
 
-use crate::eval::report::{compare, ModelInfo};
-use crate::eval::run::{run_cell, RunProgress};
+use crate::report::{compare, ModelInfo};
+use crate::run::{run_cell, RunProgress};
 
 /// The preprocessing and output maps of every model policy, and a warning for each model that
 /// lacks (some of) the `tinylidar.*` metadata, naming the defaulted keys.
@@ -39,12 +39,12 @@ pub fn inspect_models(specs: &[PolicySpec]) -> Result<(Vec<ModelInfo>, Vec<Strin
                     "{}: metadata missing, using defaults for {} (decimation {}, input scale {}, steering = {} + {} * out[0] rad, speed = {} + {} * out[1] m/s)",
                     spec.label(),
                     meta.missing.join(", "),
-                    meta.decimation,
-                    meta.input_scale,
-                    meta.steering.offset,
-                    meta.steering.scale,
-                    meta.speed.offset,
-                    meta.speed.scale
+                    meta.contract.decimation,
+                    meta.contract.input_scale,
+                    meta.contract.steering.offset,
+                    meta.contract.steering.scale,
+                    meta.contract.speed.offset,
+                    meta.contract.speed.scale
                 ));
             }
             models.push(ModelInfo::new(&spec.label(), &meta));

@@ -7,175 +7,132 @@
 //! the two outputs go through [`CommandMapper`] (declared [`LinearMap`]s, clamps, fail-safe on
 //! non-finite outputs; its watchdog is fed with the simulated clock).
 //!
-//! The preprocessing and output maps come from the model's ONNX `metadata_props`
-//! ([`ModelMeta::from_metadata`]); missing keys take the documented defaults below and are
-//! listed in [`ModelMeta::missing`] so the caller can warn.
+//! The preprocessing and output maps are the model's [`ModelContract`]
+//! (`tinylidar_runtime::contract`): for a generated module, the constants it was compiled with
+//! ([`CompiledModel::contract`]); for a `tract:` policy, the ONNX `metadata_props` resolved by
+//! the compiler's own metadata module ([`ModelMeta::from_metadata`]), so both read the same
+//! keys with the same defaults.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use tinylidar_compile::check::TractReference;
+use tinylidar_compile::metadata::Metadata;
+use tinylidar_runtime::contract::{key, HOKUYO_UST10LX};
 use tinylidar_runtime::{
-    decimated_len, BeamLayout, CommandConfig, CommandMapper, LinearMap, ScanConfig, ScanPipeline,
-    DEFAULT_RANGE_MAX_M,
+    BeamLayout, CommandConfig, CommandMapper, ModelContract, ScanPipeline,
 };
 use tinylidar_sim::episode::Policy;
 use tinylidar_sim::lidar::{LidarConfig, UST10LX_BEAMS};
 use tinylidar_sim::sim::{Action, Observation};
 
-use crate::eval::error::EvalError;
-use crate::{CompiledInt8Model, CompiledModel};
+use crate::error::EvalError;
+use tinylidar::{CompiledInt8Model, CompiledModel};
 
 /// Metadata key: beams the network takes (1081, 541 or 271).
-pub const KEY_BEAMS: &str = "tinylidar.scan.beams";
+pub const KEY_BEAMS: &str = key::SCAN_BEAMS;
 /// Metadata key: keep every n-th beam of the 1081-beam Hokuyo scan.
-pub const KEY_DECIMATION: &str = "tinylidar.scan.decimation";
+pub const KEY_DECIMATION: &str = key::SCAN_DECIMATION;
 /// Metadata key: clip distance, m.
-pub const KEY_RANGE_MAX_M: &str = "tinylidar.scan.range_max_m";
+pub const KEY_RANGE_MAX_M: &str = key::SCAN_RANGE_MAX_M;
 /// Metadata key: ranges are multiplied by this before the network.
-pub const KEY_INPUT_SCALE: &str = "tinylidar.input.scale";
+pub const KEY_INPUT_SCALE: &str = key::INPUT_SCALE;
 /// Metadata keys: `steering_rad = offset + scale * output[0]`.
-pub const KEY_STEERING_OFFSET: &str = "tinylidar.output.steering.offset";
+pub const KEY_STEERING_OFFSET: &str = key::STEERING_OFFSET;
 /// See [`KEY_STEERING_OFFSET`].
-pub const KEY_STEERING_SCALE: &str = "tinylidar.output.steering.scale";
+pub const KEY_STEERING_SCALE: &str = key::STEERING_SCALE;
 /// Metadata keys: `speed_mps = offset + scale * output[1]`.
-pub const KEY_SPEED_OFFSET: &str = "tinylidar.output.speed.offset";
+pub const KEY_SPEED_OFFSET: &str = key::SPEED_OFFSET;
 /// See [`KEY_SPEED_OFFSET`].
-pub const KEY_SPEED_SCALE: &str = "tinylidar.output.speed.scale";
+pub const KEY_SPEED_SCALE: &str = key::SPEED_SCALE;
 
-/// Default steering map when the metadata has none: `steering_rad = output[0]` (then clamped to
-/// the runtime's +-0.4189 rad).
-pub const DEFAULT_STEERING_MAP: LinearMap = LinearMap::new(0.0, 1.0);
-/// Default speed map when the metadata has none: tanh output -1..1 onto 0..8 m/s
-/// (`speed_mps = 4 + 4 * output[1]`, the runtime's documented example and its speed limit).
-pub const DEFAULT_SPEED_MAP: LinearMap = LinearMap::from_tanh_range(0.0, 8.0);
-/// Default input scale: ranges in metres go to the network unchanged.
-pub const DEFAULT_INPUT_SCALE: f32 = 1.0;
+/// The keys whose absence [`ModelMeta::missing`] reports: every contract key but the two scan
+/// angles, whose defaults follow from the decimation (the Hokuyo layout a model trained on its
+/// scans has anyway); a defaulted map, scale or clip distance changes how the car drives.
+pub const WARNED_KEYS: [&str; 8] = [
+    KEY_BEAMS,
+    KEY_DECIMATION,
+    KEY_RANGE_MAX_M,
+    KEY_INPUT_SCALE,
+    KEY_STEERING_OFFSET,
+    KEY_STEERING_SCALE,
+    KEY_SPEED_OFFSET,
+    KEY_SPEED_SCALE,
+];
 
-/// What the closed loop needs to know about a model, from its metadata or the defaults.
+/// What the closed loop needs to know about a model: its contract, checked against the
+/// closed loop's 1081-beam Hokuyo scan.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelMeta {
-    /// Network inputs (beams after decimation).
-    pub beams: usize,
-    /// Decimation of the 1081-beam scan (1, 2 or 4).
-    pub decimation: usize,
-    /// Clip distance, m.
-    pub range_max_m: f32,
-    /// Factor applied to the clipped ranges before the network.
-    pub input_scale: f32,
-    /// `steering_rad = offset + scale * output[0]`.
-    pub steering: LinearMap,
-    /// `speed_mps = offset + scale * output[1]`.
-    pub speed: LinearMap,
-    /// Keys that were absent and took their defaults.
+    /// Scan layout, clip distance, input scale and output maps; its decimation takes its
+    /// beam count from the 1081-beam scan.
+    pub contract: ModelContract,
+    /// Keys of [`WARNED_KEYS`] that were absent and took their defaults (always empty for a
+    /// generated module: the compiler reported them when it compiled it).
     pub missing: Vec<&'static str>,
 }
 
-fn lookup<'a>(metadata: &'a [(String, String)], key: &str) -> Option<&'a str> {
-    metadata
-        .iter()
-        .rev()
-        .find(|(k, _)| k == key)
-        .map(|(_, v)| v.as_str())
-}
-
 impl ModelMeta {
-    /// Reads the `tinylidar.*` keys of `metadata` for a model with `input_len` inputs.
-    /// Without `tinylidar.scan.decimation` the decimation follows from the input length
-    /// (1081 -> 1, 541 -> 2, 271 -> 4); the other defaults are [`DEFAULT_INPUT_SCALE`],
-    /// [`DEFAULT_RANGE_MAX_M`], [`DEFAULT_STEERING_MAP`] and [`DEFAULT_SPEED_MAP`].
+    /// Reads the `tinylidar.*` keys of `metadata` for a model with `input_len` inputs with the
+    /// compiler's metadata module (same keys, defaults and checks as `tinylidar-compile`), then
+    /// checks the result fits the closed loop ([`ModelMeta::from_contract`]).
     pub fn from_metadata(
         model: &Path,
         metadata: &[(String, String)],
         input_len: usize,
     ) -> Result<ModelMeta, EvalError> {
-        let mut missing = Vec::new();
+        let resolved = Metadata::resolve(input_len, metadata, &[]).map_err(|source| {
+            EvalError::ModelMetadata {
+                model: model.to_path_buf(),
+                source,
+            }
+        })?;
+        let defaulted = resolved.defaulted_keys();
+        let missing = WARNED_KEYS
+            .into_iter()
+            .filter(|k| defaulted.contains(k))
+            .collect();
+        let decimation_given = !defaulted.contains(&KEY_DECIMATION);
+        Self::check(&model.display().to_string(), resolved.contract(), missing, decimation_given)
+    }
+
+    /// A model's declared contract (a generated module's constants), checked against the closed
+    /// loop: the decimation must take the model's beam count from the 1081-beam scan.
+    pub fn from_contract(model: &str, contract: ModelContract) -> Result<ModelMeta, EvalError> {
+        Self::check(model, contract, Vec::new(), true)
+    }
+
+    fn check(
+        model: &str,
+        contract: ModelContract,
+        missing: Vec<&'static str>,
+        decimation_given: bool,
+    ) -> Result<ModelMeta, EvalError> {
         let bad = |key: &str, value: &str, reason: String| EvalError::Metadata {
-            model: model.to_path_buf(),
+            model: model.into(),
             key: key.to_string(),
             value: value.to_string(),
             reason,
         };
-        let mut float = |key: &'static str, default: f32| -> Result<f32, EvalError> {
-            match lookup(metadata, key) {
-                None => {
-                    missing.push(key);
-                    Ok(default)
-                }
-                Some(v) => match v.trim().parse::<f32>() {
-                    Ok(x) if x.is_finite() => Ok(x),
-                    _ => Err(bad(key, v, "expected a finite number".into())),
-                },
+        let (input_len, decimation) = (contract.beams, contract.decimation);
+        let expected = HOKUYO_UST10LX.decimated_beams(decimation);
+        if expected != Some(input_len) {
+            if !decimation_given {
+                return Err(EvalError::Model {
+                    model: model.to_string(),
+                    reason: format!(
+                        "takes {input_len} inputs and has no `{KEY_DECIMATION}` metadata; \
+                         without it only 1081, 541 or 271 inputs (every 1st, 2nd or 4th beam \
+                         of the 1081-beam scan) are understood"
+                    ),
+                });
             }
-        };
-        let range_max_m = float(KEY_RANGE_MAX_M, DEFAULT_RANGE_MAX_M)?;
-        let input_scale = float(KEY_INPUT_SCALE, DEFAULT_INPUT_SCALE)?;
-        let steering = LinearMap::new(
-            float(KEY_STEERING_OFFSET, DEFAULT_STEERING_MAP.offset)?,
-            float(KEY_STEERING_SCALE, DEFAULT_STEERING_MAP.scale)?,
-        );
-        let speed = LinearMap::new(
-            float(KEY_SPEED_OFFSET, DEFAULT_SPEED_MAP.offset)?,
-            float(KEY_SPEED_SCALE, DEFAULT_SPEED_MAP.scale)?,
-        );
-        let integer = |key: &str| -> Result<Option<usize>, EvalError> {
-            lookup(metadata, key)
-                .map(|v| {
-                    v.trim()
-                        .parse::<usize>()
-                        .map_err(|_| bad(key, v, "expected a positive integer".into()))
-                })
-                .transpose()
-        };
-        let decimation = match integer(KEY_DECIMATION)? {
-            Some(d) => d,
-            None => {
-                missing.push(KEY_DECIMATION);
-                (1..=4)
-                    .find(|&d| decimated_len(UST10LX_BEAMS, d).ok() == Some(input_len))
-                    .ok_or_else(|| EvalError::Model {
-                        model: model.display().to_string(),
-                        reason: format!(
-                            "takes {input_len} inputs and has no `{KEY_DECIMATION}` metadata; \
-                             without it only 1081, 541 or 271 inputs (every 1st, 2nd or 4th beam \
-                             of the 1081-beam scan) are understood"
-                        ),
-                    })?
-            }
-        };
-        let expected = decimated_len(UST10LX_BEAMS, decimation).map_err(|e| {
-            bad(
-                KEY_DECIMATION,
-                &decimation.to_string(),
-                format!("not a decimation of the {UST10LX_BEAMS}-beam scan: {e}"),
-            )
-        })?;
-        if expected != input_len {
-            return Err(bad(
-                KEY_DECIMATION,
-                &decimation.to_string(),
-                format!("gives {expected} beams but the model takes {input_len} inputs"),
-            ));
+            let reason = match expected {
+                Some(beams) => format!("gives {beams} beams but the model takes {input_len} inputs"),
+                None => format!("not a decimation of the {UST10LX_BEAMS}-beam scan"),
+            };
+            return Err(bad(KEY_DECIMATION, &decimation.to_string(), reason));
         }
-        match integer(KEY_BEAMS)? {
-            Some(b) if b != input_len => {
-                return Err(bad(
-                    KEY_BEAMS,
-                    &b.to_string(),
-                    format!("the model takes {input_len} inputs"),
-                ))
-            }
-            Some(_) => {}
-            None => missing.push(KEY_BEAMS),
-        }
-        Ok(ModelMeta {
-            beams: input_len,
-            decimation,
-            range_max_m,
-            input_scale,
-            steering,
-            speed,
-            missing,
-        })
+        Ok(ModelMeta { contract, missing })
     }
 }
 
@@ -243,14 +200,12 @@ enum Pipeline {
 
 impl Pipeline {
     fn new(model: &str, meta: &ModelMeta) -> Result<Pipeline, EvalError> {
-        let config = ScanConfig::new()
-            .with_range_max_m(meta.range_max_m)
-            .with_decimation(meta.decimation);
+        let config = meta.contract.scan_config();
         let scan = |source| EvalError::Scan {
             model: model.to_string(),
             source,
         };
-        Ok(match meta.beams {
+        Ok(match meta.contract.beams {
             1081 => Pipeline::Full(ScanPipeline::new(config).map_err(scan)?),
             541 => Pipeline::Half(ScanPipeline::new(config).map_err(scan)?),
             271 => Pipeline::Quarter(ScanPipeline::new(config).map_err(scan)?),
@@ -323,11 +278,7 @@ pub struct ModelPolicy {
 
 /// Sensor layout of the simulated LiDAR, as a driver would build it from a LaserScan message.
 pub fn sensor_layout(lidar: &LidarConfig) -> BeamLayout {
-    BeamLayout::new(
-        lidar.num_beams,
-        lidar.angle_min_rad() as f32,
-        lidar.angle_increment_rad() as f32,
-    )
+    lidar.layout()
 }
 
 impl ModelPolicy {
@@ -349,7 +300,7 @@ impl ModelPolicy {
                 ),
             });
         }
-        let command_config = CommandConfig::new(meta.steering, meta.speed);
+        let command_config = meta.contract.command_config();
         let mapper = CommandMapper::new(command_config).map_err(|source| EvalError::Command {
             model: label.to_string(),
             source,
@@ -400,31 +351,28 @@ impl ModelPolicy {
         ModelPolicy::new(&path.display().to_string(), meta, Box::new(network), lidar)
     }
 
-    /// A generated module compiled into this binary; its metadata is read from the ONNX file it
-    /// was compiled from ([`CompiledModel::onnx`]).
+    /// A generated module compiled into this binary, with the contract it was compiled with
+    /// ([`CompiledModel::contract`], the module's constants).
     pub fn compiled(
         model: &'static CompiledModel,
         lidar: &LidarConfig,
     ) -> Result<ModelPolicy, EvalError> {
-        let path = PathBuf::from(model.onnx);
-        let graph = tinylidar_compile::import::import_path(&path)?;
-        let meta = ModelMeta::from_metadata(&path, &graph.source.metadata, model.input_len)?;
+        let meta = ModelMeta::from_contract(model.name, model.contract)?;
         ModelPolicy::new(model.name, meta, Box::new(CompiledNetwork { model }), lidar)
     }
 
-    /// A generated int8 module compiled into this binary; metadata from its ONNX file.
+    /// A generated int8 module compiled into this binary, with its module's contract.
     pub fn compiled_int8(model: &'static CompiledInt8Model, lidar: &LidarConfig) -> Result<ModelPolicy, EvalError> {
-        let path = PathBuf::from(model.onnx);
-        let graph = tinylidar_compile::import::import_path(&path)?;
-        let meta = ModelMeta::from_metadata(&path, &graph.source.metadata, model.input_len)?;
-        ModelPolicy::new(&format!("{} int8", model.name), meta, Box::new(CompiledInt8Network { model }), lidar)
+        let label = format!("{} int8", model.name);
+        let meta = ModelMeta::from_contract(&label, model.contract)?;
+        ModelPolicy::new(&label, meta, Box::new(CompiledInt8Network { model }), lidar)
     }
 
     /// Preprocesses `ranges` and runs the network: the raw outputs.
     pub fn outputs(&mut self, ranges: &[f32]) -> Result<Vec<f32>, String> {
         self.pipeline
             .process(ranges, &self.sensor, &mut self.input)?;
-        let scale = self.meta.input_scale;
+        let scale = self.meta.contract.input_scale;
         if scale != 1.0 {
             self.input.iter_mut().for_each(|r| *r *= scale);
         }

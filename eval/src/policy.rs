@@ -3,7 +3,7 @@
 //! the [`Policy`] each one builds for a track.
 
 use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use tinylidar_sim::episode::Policy;
 use tinylidar_sim::expert::{Expert, ExpertConfig};
@@ -11,9 +11,9 @@ use tinylidar_sim::lidar::LidarConfig;
 use tinylidar_sim::sim::{Action, Observation, SimConfig};
 use tinylidar_sim::track::Track;
 
-use crate::eval::error::EvalError;
-use crate::eval::model::{ModelMeta, ModelPolicy};
-use crate::{models, CompiledInt8Model, CompiledModel};
+use crate::error::EvalError;
+use crate::model::{ModelMeta, ModelPolicy};
+use tinylidar::{models, CompiledInt8Model, CompiledModel};
 
 /// A policy as named on the command line.
 #[derive(Clone)]
@@ -138,15 +138,16 @@ impl PolicySpec {
     /// The model's preprocessing and output maps (None for the expert), read once for the
     /// warnings and the report.
     pub fn meta(&self) -> Result<Option<ModelMeta>, EvalError> {
-        let (path, input_len) = match self {
-            PolicySpec::Expert => return Ok(None),
-            PolicySpec::Tract(p) => (p.clone(), None),
-            PolicySpec::Compiled(m) => (PathBuf::from(m.onnx), Some(m.input_len)),
-            PolicySpec::Int8(m) => (PathBuf::from(m.onnx), Some(m.input_len)),
-        };
-        let graph = tinylidar_compile::import::import_path(&path)?;
-        let input_len = input_len.unwrap_or_else(|| graph.source.input_shape.iter().product());
-        ModelMeta::from_metadata(Path::new(&path), &graph.source.metadata, input_len).map(Some)
+        match self {
+            PolicySpec::Expert => Ok(None),
+            PolicySpec::Tract(path) => {
+                let graph = tinylidar_compile::import::import_path(path)?;
+                let input_len = graph.source.input_shape.iter().product();
+                ModelMeta::from_metadata(path, &graph.source.metadata, input_len).map(Some)
+            }
+            PolicySpec::Compiled(m) => ModelMeta::from_contract(m.name, m.contract).map(Some),
+            PolicySpec::Int8(m) => ModelMeta::from_contract(m.name, m.contract).map(Some),
+        }
     }
 }
 

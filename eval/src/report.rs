@@ -7,8 +7,8 @@ use std::path::PathBuf;
 
 use serde::Serialize;
 
-use crate::eval::model::ModelMeta;
-use crate::eval::run::{CellResult, EvalConfig};
+use crate::model::ModelMeta;
+use crate::run::{CellResult, EvalConfig};
 
 /// A model's preprocessing and output maps as used, for the JSON.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -36,12 +36,12 @@ impl ModelInfo {
     pub fn new(policy: &str, meta: &ModelMeta) -> ModelInfo {
         ModelInfo {
             policy: policy.to_string(),
-            beams: meta.beams,
-            decimation: meta.decimation,
-            range_max_m: meta.range_max_m,
-            input_scale: meta.input_scale,
-            steering_map: [meta.steering.offset, meta.steering.scale],
-            speed_map: [meta.speed.offset, meta.speed.scale],
+            beams: meta.contract.beams,
+            decimation: meta.contract.decimation,
+            range_max_m: meta.contract.range_max_m,
+            input_scale: meta.contract.input_scale,
+            steering_map: [meta.contract.steering.offset, meta.contract.steering.scale],
+            speed_map: [meta.contract.speed.offset, meta.contract.speed.scale],
             defaulted: meta.missing.clone(),
         }
     }

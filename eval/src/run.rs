@@ -13,8 +13,8 @@ use tinylidar_sim::lidar::LidarConfig;
 use tinylidar_sim::sim::{SimConfig, Simulator, CONTROL_PERIOD_S};
 use tinylidar_sim::track::Track;
 
-use crate::eval::error::EvalError;
-use crate::eval::policy::PolicySpec;
+use crate::error::EvalError;
+use crate::policy::PolicySpec;
 
 /// Default runs per policy and track (the paper's 10).
 pub const DEFAULT_RUNS: usize = 10;

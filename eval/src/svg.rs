@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 
 use tinylidar_sim::track::Track;
 
-use crate::eval::error::EvalError;
-use crate::eval::run::CellResult;
+use crate::error::EvalError;
+use crate::run::CellResult;
 
 /// Width of the trajectory plot's drawing area, px.
 const MAP_PLOT_WIDTH_PX: f64 = 900.0;

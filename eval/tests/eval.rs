@@ -1,4 +1,4 @@
-//! Closed-loop evaluation (`tinylidar::eval`, the `tinylidar-eval` binary): the expert baseline
+//! Closed-loop evaluation (`tinylidar_eval`, the `tinylidar-eval` binary): the expert baseline
 //! drives, compiled and tract policies of one model act alike, the report holds what was run, the
 //! plots are well-formed, bad input gives clear errors.
 //!
@@ -9,13 +9,13 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use tinylidar::eval::model::{
+use tinylidar_eval::model::{
     ModelMeta, ModelPolicy, KEY_DECIMATION, KEY_INPUT_SCALE, KEY_SPEED_SCALE,
 };
-use tinylidar::eval::report::{table, to_json};
-use tinylidar::eval::run::{load_track, resolve_track, run_cell, EvalConfig, LoadedTrack};
-use tinylidar::eval::svg::{speed_svg, trajectory_svg};
-use tinylidar::eval::{evaluate, PolicySpec};
+use tinylidar_eval::report::{table, to_json};
+use tinylidar_eval::run::{load_track, resolve_track, run_cell, EvalConfig, LoadedTrack};
+use tinylidar_eval::svg::{speed_svg, trajectory_svg};
+use tinylidar_eval::{evaluate, PolicySpec};
 use tinylidar::CompiledModel;
 use tinylidar_sim::episode::{run_episode, EpisodeConfig, Policy, Recording};
 use tinylidar_sim::expert::{Expert, ExpertConfig};
@@ -23,7 +23,7 @@ use tinylidar_sim::lidar::LidarConfig;
 use tinylidar_sim::sim::{Observation, SimConfig, Simulator};
 
 fn tracks_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/tracks")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/tracks")
 }
 
 /// The gym map, loaded once per test binary (the distance transform is slow unoptimised).
@@ -38,7 +38,7 @@ fn gym() -> &'static LoadedTrack {
 
 fn model_path(file: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("models")
+        .join("../models")
         .join(file)
 }
 
@@ -142,6 +142,29 @@ fn compiled_and_tract_policies_give_the_same_actions() {
     }
 }
 
+/// The contract a compiled policy drives with is its module's constants; a tract policy reads the
+/// ONNX metadata. For every bundled model they must agree, and be what models/README.md says the
+/// models were trained with (Hokuyo layout, clip 10 m, steering = out0, speed = 8 * out1).
+#[test]
+fn compiled_contracts_are_the_onnx_metadata() {
+    use tinylidar::CompiledInt8Model;
+    use tinylidar_runtime::{BeamLayout, LinearMap};
+    for name in ["tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_l", "mlp256_m", "mlp256_s"] {
+        let path = model_path(&format!("{name}.onnx"));
+        let graph = tinylidar_compile::import::import_path(&path).unwrap();
+        let beams = graph.source.input_shape.iter().product();
+        let from_onnx = ModelMeta::from_metadata(&path, &graph.source.metadata, beams).unwrap();
+        assert!(from_onnx.missing.is_empty(), "{name}: {:?}", from_onnx.missing);
+        let fp32 = CompiledModel::named(name).unwrap().contract;
+        let int8 = CompiledInt8Model::named(name).unwrap().contract;
+        assert_eq!(fp32, from_onnx.contract, "{name} fp32");
+        assert_eq!(int8, from_onnx.contract, "{name} int8");
+        assert_eq!(fp32.full_layout(), BeamLayout::HOKUYO_UST10LX, "{name}");
+        assert_eq!((fp32.range_max_m, fp32.input_scale), (10.0, 1.0), "{name}");
+        assert_eq!((fp32.steering, fp32.speed), (LinearMap::new(0.0, 1.0), LinearMap::new(0.0, 8.0)), "{name}");
+    }
+}
+
 #[test]
 fn metadata_sets_the_pipeline_and_maps_and_bad_values_name_the_key() {
     let p = Path::new("m.onnx");
@@ -163,15 +186,15 @@ fn metadata_sets_the_pipeline_and_maps_and_bad_values_name_the_key() {
     ]);
     let m = ModelMeta::from_metadata(p, &full, 541).unwrap();
     assert_eq!(
-        (m.beams, m.decimation, m.range_max_m, m.input_scale),
+        (m.contract.beams, m.contract.decimation, m.contract.range_max_m, m.contract.input_scale),
         (541, 2, 10.0, 0.1)
     );
     assert_eq!(
         (
-            m.steering.offset,
-            m.steering.scale,
-            m.speed.offset,
-            m.speed.scale
+            m.contract.steering.offset,
+            m.contract.steering.scale,
+            m.contract.speed.offset,
+            m.contract.speed.scale
         ),
         (0.0, 0.4189, 1.5, 2.5)
     );
@@ -179,7 +202,7 @@ fn metadata_sets_the_pipeline_and_maps_and_bad_values_name_the_key() {
 
     // Nothing declared: decimation from the input length (271 = every 4th of 1081), defaults.
     let m = ModelMeta::from_metadata(p, &[], 271).unwrap();
-    assert_eq!((m.decimation, m.input_scale), (4, 1.0));
+    assert_eq!((m.contract.decimation, m.contract.input_scale), (4, 1.0));
     assert_eq!(m.missing.len(), 8);
 
     let err = ModelMeta::from_metadata(p, &kv(&[(KEY_INPUT_SCALE, "ten")]), 1081)

@@ -18,11 +18,11 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::Parser;
-use tinylidar::eval::policy::compiled_names;
-use tinylidar::eval::report::{table, to_json};
-use tinylidar::eval::run::{load_track, resolve_track, RunProgress};
-use tinylidar::eval::svg::write_plots;
-use tinylidar::eval::{evaluate, inspect_models, EvalConfig, EvalError, PolicySpec};
+use tinylidar_eval::policy::compiled_names;
+use tinylidar_eval::report::{table, to_json};
+use tinylidar_eval::run::{load_track, resolve_track, RunProgress};
+use tinylidar_eval::svg::write_plots;
+use tinylidar_eval::{evaluate, inspect_models, EvalConfig, EvalError, PolicySpec};
 
 /// Closed-loop evaluation of driving policies (Table III of the TinyLidarNet paper).
 #[derive(Parser, Debug)]
@@ -35,19 +35,19 @@ struct Args {
     #[arg(long = "track", short = 't')]
     tracks: Vec<String>,
     /// Where track names are looked up.
-    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/tracks"))]
+    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/tracks"))]
     tracks_dir: PathBuf,
     /// Runs per policy and track, from seeded random starts.
-    #[arg(long, short = 'n', default_value_t = tinylidar::eval::run::DEFAULT_RUNS)]
+    #[arg(long, short = 'n', default_value_t = tinylidar_eval::run::DEFAULT_RUNS)]
     runs: usize,
     /// Laps a run must complete.
-    #[arg(long, default_value_t = tinylidar::eval::run::DEFAULT_LAPS)]
+    #[arg(long, default_value_t = tinylidar_eval::run::DEFAULT_LAPS)]
     laps: usize,
     /// Time limit per run, simulated seconds.
-    #[arg(long, default_value_t = tinylidar::eval::run::DEFAULT_TIMEOUT_S)]
+    #[arg(long, default_value_t = tinylidar_eval::run::DEFAULT_TIMEOUT_S)]
     timeout_s: f64,
     /// Gaussian LiDAR range noise, m (default: f1tenth_gym's 0.01 m).
-    #[arg(long = "noise-m", default_value_t = tinylidar::eval::run::DEFAULT_NOISE_SIGMA_M)]
+    #[arg(long = "noise-m", default_value_t = tinylidar_eval::run::DEFAULT_NOISE_SIGMA_M)]
     noise_m: f64,
     /// Seed of run 0 (run i uses seed + i; the same starts for every policy).
     #[arg(long, default_value_t = 0)]
