@@ -15,7 +15,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use tinylidar_compile::{codegen, emit};
+use tinylidar_compile::{codegen, emit, Quantization};
 
 fn main() {
     let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
@@ -41,28 +41,28 @@ fn main() {
     let mut modules = String::new();
     for model in &models {
         println!("cargo::rerun-if-changed={}", model.display());
-        let compiled = match tinylidar_compile::compile_path(model, &codegen::Options::default()) {
+        let name = emit::module_name(model);
+        let graph = tinylidar_compile::import::import_path(model).unwrap_or_else(|e| panic!("tinylidar-compile failed on {}: {e}", model.display()));
+        let compiled = match tinylidar_compile::compile(graph.clone(), Quantization::Float, &codegen::Options::named(&name)) {
             Ok(compiled) => compiled,
             Err(error) => panic!("tinylidar-compile failed on {}: {error}", model.display()),
         };
-        let name = emit::module_name(model);
         let file = out.join(format!("{name}.rs"));
         emit::write_module(&compiled.module, &file).expect("OUT_DIR is writable");
         writeln!(modules, "#[path = {:?}]\npub mod {name};", file.display().to_string()).unwrap();
         write_entry(&mut table, &name, model);
 
-        let inputs = tinylidar_compile::check::model_inputs(&recording, &compiled.plan.graph.metadata)
+        let inputs = tinylidar_compile::check::model_inputs(&recording, &graph.metadata)
             .unwrap_or_else(|e| panic!("{}: preprocessing the recorded scans: {e}", model.display()));
-        let int8 = tinylidar_compile::compile_int8(
-            &compiled.plan.graph,
-            &inputs,
-            tinylidar_compile::quantize::Choice::Best,
-            "bundled recorded scans",
-            &codegen::Options::default(),
-            &mut |_, _| {},
-        )
-        .unwrap_or_else(|e| panic!("tinylidar-compile int8 failed on {}: {e}", model.display()));
         let int8_name = format!("{name}_int8");
+        let quantization = Quantization::Calibrate {
+            scans: &inputs,
+            choice: tinylidar_compile::quantize::Choice::Best,
+            source: "bundled recorded scans",
+            progress: &mut |_, _| {},
+        };
+        let int8 = tinylidar_compile::compile(graph, quantization, &codegen::Options::named(&int8_name))
+            .unwrap_or_else(|e| panic!("tinylidar-compile int8 failed on {}: {e}", model.display()));
         let file = out.join(format!("{int8_name}.rs"));
         emit::write_module(&int8.module, &file).expect("OUT_DIR is writable");
         writeln!(modules, "#[path = {:?}]\npub mod {int8_name};", file.display().to_string()).unwrap();
@@ -90,15 +90,41 @@ fn compile_prequantized(root: &Path, out: &Path, modules: &mut String) -> String
         .collect();
     files.sort();
     let mut table = String::new();
+    // Float-in/float-out fixtures (`<name>_int8_floatio_qdq.onnx`): one module each, matching LiteRT
+    // BUILTIN_REF, which tests/prequantized.rs runs by name.
+    let mut floatio: Vec<PathBuf> = std::fs::read_dir(&folder)
+        .expect("models/quantized exists")
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter(|path| path.file_name().is_some_and(|n| n.to_string_lossy().ends_with("_floatio_qdq.onnx")))
+        .collect();
+    floatio.sort();
+    for file in &floatio {
+        let imported = tinylidar_compile::import::import(file).unwrap_or_else(|e| panic!("importing {}: {e}", file.display()));
+        let quantization = imported.quantization.as_ref().unwrap_or_else(|| panic!("{} has no QDQ quantization", file.display()));
+        let module = format!("{}_litert", emit::module_name(file));
+        let compiled = tinylidar_compile::compile(
+            imported.graph.clone(),
+            Quantization::FromFile { file: quantization, runtime: Runtime::LiteRtReference },
+            &codegen::Options::named(&module),
+        )
+        .unwrap_or_else(|e| panic!("tinylidar-compile failed on {}: {e}", file.display()));
+        let path = out.join(format!("{module}.rs"));
+        emit::write_module(&compiled.module, &path).expect("OUT_DIR is writable");
+        writeln!(modules, "#[path = {:?}]\npub mod {module};", path.display().to_string()).unwrap();
+    }
     for file in &files {
         let imported = tinylidar_compile::import::import(file).unwrap_or_else(|e| panic!("importing {}: {e}", file.display()));
         let quantization = imported.quantization.as_ref().unwrap_or_else(|| panic!("{} has no QDQ quantization", file.display()));
         let stem = emit::module_name(file);
         let name = stem.trim_end_matches("_int8_qdq");
         for (runtime, tag) in [(Runtime::LiteRtReference, "litert"), (Runtime::TfliteMicro, "tflm")] {
-            let compiled = tinylidar_compile::compile_prequantized(&imported.graph, quantization, runtime, &codegen::Options::default())
-                .unwrap_or_else(|e| panic!("tinylidar-compile failed on {}: {e}", file.display()));
             let module = format!("{stem}_{tag}");
+            let compiled = tinylidar_compile::compile(
+                imported.graph.clone(),
+                Quantization::FromFile { file: quantization, runtime },
+                &codegen::Options::named(&module),
+            )
+            .unwrap_or_else(|e| panic!("tinylidar-compile failed on {}: {e}", file.display()));
             let path = out.join(format!("{module}.rs"));
             emit::write_module(&compiled.module, &path).expect("OUT_DIR is writable");
             writeln!(modules, "#[path = {:?}]\npub mod {module};", path.display().to_string()).unwrap();

@@ -1,8 +1,9 @@
 //! Check: the ONNX model run by tract, as the independent reference for everything we compute.
 //!
 //! tract here is an oracle, not part of the compilation: the model is loaded again from the file,
-//! straight from ONNX (no lowering of ours involved), and run on scans. Results are compared with
-//! our IR interpreter here and with the generated Rust in the workspace tests.
+//! straight from ONNX (no lowering of ours involved), and run on scans. [`cross_check`] compares it
+//! with our IR interpreter, [`check_against_file`] a pre-quantized file with our int8 interpreter
+//! (the generated Rust is compared with both in the workspace tests).
 
 use std::path::{Path, PathBuf};
 
@@ -23,6 +24,10 @@ pub enum CheckError {
     Preprocess { path: PathBuf, topic: String, index: usize, reason: String },
     #[error("cannot read scans from {path}: {reason}")]
     Scans { path: PathBuf, reason: String },
+    #[error("no scans to check on")]
+    NoScans,
+    #[error(transparent)]
+    Qdq(#[from] crate::qdq::QdqError),
 }
 
 /// The ONNX model, loaded and optimised by tract for batch 1.
@@ -127,4 +132,78 @@ pub fn model_inputs(recording: &tinylidar_scans::Recording, metadata: &Metadata)
             Ok(out)
         })
         .collect()
+}
+
+/// The lowered model (our IR, evaluated in fp32) against tract running the ONNX file at `model` on
+/// `inputs`. `progress(done, total)` is called after every scan.
+pub fn cross_check(model: &Path, graph: &crate::ir::Graph, inputs: &[Vec<f32>], progress: &mut dyn FnMut(usize, usize)) -> Result<Agreement, CheckError> {
+    if inputs.is_empty() {
+        return Err(CheckError::NoScans);
+    }
+    let reference = TractReference::load(model, &graph.source.input_shape)?;
+    let mut agreement = Agreement::default();
+    for (index, scan) in inputs.iter().enumerate() {
+        let expected = reference.run(index, scan)?;
+        agreement.add(index, &expected, &crate::ir::evaluate(graph, scan));
+        progress(index + 1, inputs.len());
+    }
+    Ok(agreement)
+}
+
+/// How our int8 model agrees with tract running a pre-quantized file, in int8 steps of the output.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileAgreement {
+    pub scans: usize,
+    /// Outputs within half a step (identical codes).
+    pub identical: usize,
+    pub outputs: usize,
+    /// Largest difference, in int8 steps of the model's output.
+    pub max_steps: f32,
+}
+
+impl FileAgreement {
+    /// Share of identical outputs in percent.
+    pub fn identical_percent(&self) -> f64 {
+        100.0 * self.identical as f64 / self.outputs.max(1) as f64
+    }
+}
+
+/// Our int8 model `q` (the reference interpreter, which the generated code matches bit for bit)
+/// against tract running the QDQ file at `model` (float between its Q/DQ pairs, so a step or two
+/// apart is expected) on `inputs`; `graph` is the float model behind the file. `progress(done,
+/// total)` is called after every scan.
+pub fn check_against_file(
+    model: &Path,
+    graph: &crate::ir::Graph,
+    file: &crate::import::prequantized::FileQuantization,
+    q: &crate::quantize::QGraph,
+    inputs: &[Vec<f32>],
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<FileAgreement, CheckError> {
+    use crate::qdq::{FileOutput, TractQdqFile};
+    use crate::quantize::reference;
+    if inputs.is_empty() {
+        return Err(CheckError::NoScans);
+    }
+    let tract = TractQdqFile::load(model, &graph.source.input_shape, file.int8_input)?;
+    let step = q.activation_output.unwrap_or(q.output_params()).scale;
+    let mut agreement = FileAgreement { scans: inputs.len(), identical: 0, outputs: 0, max_steps: 0.0 };
+    for (index, scan) in inputs.iter().enumerate() {
+        let quantized = reference::quantize_input(q, scan);
+        let raw = reference::run_quantized(q, &quantized);
+        let steps: Vec<f32> = match tract.run(index, &quantized, scan)? {
+            FileOutput::Int8(theirs) => {
+                let ours = reference::activation_output(q, &raw).unwrap_or(raw);
+                ours.iter().zip(&theirs).map(|(a, b)| (*a as f32 - *b as f32).abs()).collect()
+            }
+            FileOutput::Float(theirs) => q.finish(&raw).iter().zip(&theirs).map(|(a, b)| ((a - b) / step).abs()).collect(),
+        };
+        for s in steps {
+            agreement.identical += usize::from(s < 0.5);
+            agreement.outputs += 1;
+            agreement.max_steps = agreement.max_steps.max(s);
+        }
+        progress(index + 1, inputs.len());
+    }
+    Ok(agreement)
 }

@@ -1,4 +1,4 @@
-//! Emit: writes a generated module to disk.
+//! Emit: writes a generated module (its text and its weights file) to disk.
 
 use std::path::{Path, PathBuf};
 
@@ -22,13 +22,24 @@ pub fn module_name(model: &Path) -> String {
     name
 }
 
-/// Writes the module text, creating parent folders.
+/// Writes the module text to `path` and its weights file next to it
+/// ([`Module::weights_file_name`], which the text includes), creating parent folders.
 pub fn write_module(module: &Module, path: &Path) -> Result<(), EmitError> {
-    let error = |source| EmitError { path: path.to_path_buf(), source };
+    let error = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| EmitError { path, source }
+    };
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(error)?;
+        std::fs::create_dir_all(parent).map_err(error(parent))?;
     }
-    std::fs::write(path, &module.text).map_err(error)
+    std::fs::write(path, &module.text).map_err(error(path))?;
+    let weights = weights_path(module, path);
+    std::fs::write(&weights, &module.weights).map_err(error(&weights))
+}
+
+/// Where [`write_module`] puts the weights file of `module` written to `path`: the same folder.
+pub fn weights_path(module: &Module, path: &Path) -> PathBuf {
+    path.with_file_name(module.weights_file_name())
 }
 
 #[cfg(test)]

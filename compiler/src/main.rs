@@ -6,11 +6,9 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use tinylidar_compile::check::{model_inputs, Agreement, TractReference};
-use tinylidar_compile::import::prequantized::FileQuantization;
-use tinylidar_compile::qdq::{FileOutput, TractQdqFile};
+use tinylidar_compile::check::{self, model_inputs};
 use tinylidar_compile::quantize::from_file::Runtime;
-use tinylidar_compile::{codegen, emit, ir, metadata, quantize, report};
+use tinylidar_compile::{codegen, emit, ir, metadata, plan, quantize, Quantization};
 
 /// The project's standard recorded scans (400 Hokuyo UST-10LX scans recorded in the simulator on a
 /// held-out track, see models/data/README.md), used when no --scans is given.
@@ -21,7 +19,8 @@ const CHECK_TOLERANCE: f32 = 1e-4;
 /// Compile a TinyLidarNet / MLP ONNX model into a standalone, allocation-free Rust module.
 ///
 /// Prints a per-layer report, checks the lowered model against tract on scans (bundled ones, or
-/// your recording with --scans) and writes `<model name>.rs`.
+/// your recording with --scans) and writes `<model name>.rs` and, next to it, the weights file it
+/// includes, `<model name>.weights.bin`.
 #[derive(Debug, Parser)]
 #[command(version, about, args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 struct Cli {
@@ -48,7 +47,8 @@ struct CompileArgs {
     /// The ONNX model to compile.
     #[arg(required = true)]
     model: Option<PathBuf>,
-    /// Where to write the generated module (default: `<model stem>.rs` in the current folder).
+    /// Where to write the generated module (default: `<model stem>.rs` in the current folder); its
+    /// weights file goes next to it as `<module name>.weights.bin`.
     #[arg(short, long, value_name = "FILE")]
     out: Option<PathBuf>,
     /// Also write the report as JSON to this file (`-` for standard output).
@@ -117,30 +117,82 @@ fn compile(args: CompileArgs) -> Result<()> {
     let overrides = args.meta.iter().map(|m| metadata::parse_override(m)).collect::<Result<Vec<_>, _>>()?;
     let imported = tinylidar_compile::import::import(&model)?;
     let graph = imported.graph.with_metadata_overrides(&overrides).with_context(|| format!("{}", model.display()))?;
-    if let Some(file) = &imported.quantization {
-        return compile_prequantized(&args, &model, graph, file);
+    let out = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(&model))));
+    // The module is named after the file it is written to; its weights file takes the same name.
+    let options = codegen::Options::named(emit::module_name(&out));
+    if imported.quantization.is_some() {
+        anyhow::ensure!(
+            args.precision == Precision::Int8,
+            "{} is pre-quantized (QDQ): it compiles to int8 with its own scales; for fp32, compile the float model it was quantized from",
+            model.display()
+        );
+        println!(
+            "note: {} is pre-quantized (QDQ): compiled with its own scales and zero points, integer results as {} (no calibration{})",
+            model.display(),
+            args.runtime.name(),
+            if args.calibration != quantize::Choice::Best { "; --calibration is ignored" } else { "" }
+        );
     }
     if graph.metadata.all_defaults() {
         println!("note: {} carries no tinylidar metadata; scan layout and output maps are defaults", model.display());
     }
-    let compiled = tinylidar_compile::compile_graph(graph, &codegen::Options::default())?;
-    println!("{}", compiled.report);
-    let needs_scans = !args.no_check || args.precision == Precision::Int8;
-    let scans = if needs_scans {
-        Some(match &args.scans {
-            Some(path) => (format!("recorded scans of {}", path.display()), recorded_inputs(path, args.topic.as_deref(), &compiled.plan.graph)?),
-            None => (
-                "bundled recorded scans".to_string(),
-                recorded_inputs(Path::new(BUNDLED_SCANS), None, &compiled.plan.graph)
-                    .context("the bundled scans (models/data/recorded_scans.mcap in the source tree) are missing; pass --scans <recording>")?,
-            ),
-        })
-    } else {
-        None
+    let needs_scans = !args.no_check || (args.precision == Precision::Int8 && imported.quantization.is_none());
+    let scans = if needs_scans { Some(scans(&args, &graph)?) } else { None };
+    let compiled = match (&imported.quantization, &scans) {
+        (Some(file), _) => {
+            let compiled = tinylidar_compile::compile(graph.clone(), Quantization::FromFile { file, runtime: args.runtime }, &options)
+                .with_context(|| format!("int8 compilation of {}", model.display()))?;
+            if let (Some((label, inputs)), plan::Plan::Int8(plan)) = (&scans, &compiled.plan) {
+                let progress = bar(inputs.len() as u64, "checking");
+                let agreement = check::check_against_file(&model, &graph, file, &plan.graph, inputs, &mut |done, _| progress.set_position(done as u64))?;
+                progress.finish_and_clear();
+                println!(
+                    "check: int8 vs tract running {} on {} {label}: {}/{} outputs identical ({:.1} %), max {:.1} int8 steps \
+                     (tract computes in float between the Q/DQ pairs and rounds half to even, so a step or two apart is expected)",
+                    model.display(),
+                    agreement.scans,
+                    agreement.identical,
+                    agreement.outputs,
+                    agreement.identical_percent(),
+                    agreement.max_steps
+                );
+            }
+            compiled
+        }
+        (None, scans) => {
+            if let (false, Some((label, inputs))) = (args.no_check, scans) {
+                let progress = bar(inputs.len() as u64, "checking");
+                let agreement = check::cross_check(&model, &graph, inputs, &mut |done, _| progress.set_position(done as u64))?;
+                progress.finish_and_clear();
+                let diffs: Vec<String> = agreement.max_abs_diff.iter().map(|d| format!("{d:.1e}")).collect();
+                println!("check: IR vs tract on {} {label}: max |diff| per output [{}]", agreement.scans, diffs.join(", "));
+                anyhow::ensure!(
+                    agreement.max() <= CHECK_TOLERANCE,
+                    "the lowered model disagrees with tract by {} on scan {} (tolerance {CHECK_TOLERANCE})",
+                    agreement.max(),
+                    agreement.worst_scan
+                );
+            }
+            match (args.precision, scans) {
+                (Precision::Int8, Some((label, inputs))) => {
+                    if args.scans.is_none() {
+                        println!("note: calibrating on the bundled recorded scans (pass --scans <recording> to calibrate on your own)");
+                    }
+                    let progress = bar(0, "calibrating");
+                    let mut update = |done: usize, total: usize| {
+                        progress.set_length(total as u64);
+                        progress.set_position(done as u64);
+                    };
+                    let quantization = Quantization::Calibrate { scans: inputs, choice: args.calibration, source: label, progress: &mut update };
+                    let compiled = tinylidar_compile::compile(graph, quantization, &options).with_context(|| format!("int8 compilation of {}", model.display()))?;
+                    progress.finish_and_clear();
+                    compiled
+                }
+                _ => tinylidar_compile::compile(graph, Quantization::Float, &options)?,
+            }
+        }
     };
-    if let (false, Some((label, inputs))) = (args.no_check, &scans) {
-        cross_check(&model, &compiled.plan.graph, label, inputs)?;
-    }
+    println!("{}", compiled.report);
     if let Some(path) = &args.report_json {
         let json = compiled.report.to_json();
         if path == Path::new("-") {
@@ -149,97 +201,28 @@ fn compile(args: CompileArgs) -> Result<()> {
             std::fs::write(path, json + "\n").with_context(|| format!("cannot write {}", path.display()))?;
         }
     }
-    let out = args.out.unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(&model))));
-    let module = match (args.precision, &scans) {
-        (Precision::Int8, Some((label, inputs))) => {
-            if args.scans.is_none() {
-                println!("note: calibrating on the bundled recorded scans (pass --scans <recording> to calibrate on your own)");
-            }
-            let progress = bar(0, "calibrating");
-            let int8 = tinylidar_compile::compile_int8(&compiled.plan.graph, inputs, args.calibration, label, &codegen::Options::default(), &mut |done, total| {
-                progress.set_length(total as u64);
-                progress.set_position(done as u64);
-            })
-            .with_context(|| format!("int8 compilation of {}", model.display()))?;
-            progress.finish_and_clear();
-            println!("{}", report::int8_summary(&int8.plan, &int8.candidates));
-            int8.module
-        }
-        _ => compiled.module,
-    };
-    emit::write_module(&module, &out)?;
-    println!("wrote {} ({} KiB)", out.display(), module.text.len() / 1024);
+    let module = &compiled.module;
+    emit::write_module(module, &out)?;
+    println!(
+        "wrote {} ({} KiB) and {} ({} KiB)",
+        out.display(),
+        module.text.len() / 1024,
+        emit::weights_path(module, &out).display(),
+        module.weights.len() / 1024
+    );
     Ok(())
 }
 
-/// A pre-quantized (QDQ) model: its own scales, no calibration; checked against tract running the
-/// file itself.
-fn compile_prequantized(args: &CompileArgs, model: &Path, graph: ir::Graph, file: &FileQuantization) -> Result<()> {
-    anyhow::ensure!(
-        args.precision == Precision::Int8,
-        "{} is pre-quantized (QDQ): it compiles to int8 with its own scales; for fp32, compile the float model it was quantized from",
-        model.display()
-    );
-    println!(
-        "note: {} is pre-quantized (QDQ): compiled with its own scales and zero points, integer results as {} (no calibration{})",
-        model.display(),
-        args.runtime.name(),
-        if args.calibration != quantize::Choice::Best { "; --calibration is ignored" } else { "" }
-    );
-    if graph.metadata.all_defaults() {
-        println!("note: {} carries no tinylidar metadata; scan layout and output maps are defaults", model.display());
-    }
-    let compiled = tinylidar_compile::compile_prequantized(&graph, file, args.runtime, &codegen::Options::default())
-        .with_context(|| format!("int8 compilation of {}", model.display()))?;
-    println!("{}", report::int8_summary(&compiled.plan, &[]));
-    if !args.no_check {
-        let (label, inputs) = match &args.scans {
-            Some(path) => (format!("recorded scans of {}", path.display()), recorded_inputs(path, args.topic.as_deref(), &graph)?),
-            None => ("bundled recorded scans".to_string(), recorded_inputs(Path::new(BUNDLED_SCANS), None, &graph)?),
-        };
-        check_against_file(model, &graph, file, &compiled.plan.graph, &label, &inputs)?;
-    }
-    let out = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(model))));
-    emit::write_module(&compiled.module, &out)?;
-    println!("wrote {} ({} KiB)", out.display(), compiled.module.text.len() / 1024);
-    Ok(())
-}
-
-/// Our int8 model (the reference interpreter, which the generated code matches bit for bit) against
-/// tract running the QDQ file in float between its Q/DQ pairs: reported in int8 steps of the output.
-fn check_against_file(model: &Path, graph: &ir::Graph, file: &FileQuantization, q: &quantize::QGraph, label: &str, inputs: &[Vec<f32>]) -> Result<()> {
-    use quantize::reference;
-    anyhow::ensure!(!inputs.is_empty(), "no scans to check on");
-    let tract = TractQdqFile::load(model, &graph.source.input_shape, file.int8_input)?;
-    let step = q.activation_output.unwrap_or(q.output_params()).scale;
-    let (mut identical, mut total, mut max_steps) = (0usize, 0usize, 0.0f32);
-    let progress = bar(inputs.len() as u64, "checking");
-    for (index, scan) in inputs.iter().enumerate() {
-        let quantized = reference::quantize_input(q, scan);
-        let raw = reference::run_quantized(q, &quantized);
-        let steps: Vec<f32> = match tract.run(index, &quantized, scan)? {
-            FileOutput::Int8(theirs) => {
-                let ours = reference::activation_output(q, &raw).unwrap_or(raw);
-                ours.iter().zip(&theirs).map(|(a, b)| (*a as f32 - *b as f32).abs()).collect()
-            }
-            FileOutput::Float(theirs) => q.finish(&raw).iter().zip(&theirs).map(|(a, b)| ((a - b) / step).abs()).collect(),
-        };
-        for s in steps {
-            identical += usize::from(s < 0.5);
-            total += 1;
-            max_steps = max_steps.max(s);
-        }
-        progress.inc(1);
-    }
-    progress.finish_and_clear();
-    println!(
-        "check: int8 vs tract running {} on {} {label}: {identical}/{total} outputs identical ({:.1} %), max {max_steps:.1} int8 steps \
-         (tract computes in float between the Q/DQ pairs and rounds half to even, so a step or two apart is expected)",
-        model.display(),
-        inputs.len(),
-        100.0 * identical as f64 / total.max(1) as f64
-    );
-    Ok(())
+/// The scans to check and calibrate on: `--scans`, or the bundled recording; and where they came from.
+fn scans(args: &CompileArgs, graph: &ir::Graph) -> Result<(String, Vec<Vec<f32>>)> {
+    Ok(match &args.scans {
+        Some(path) => (format!("recorded scans of {}", path.display()), recorded_inputs(path, args.topic.as_deref(), graph)?),
+        None => (
+            "bundled recorded scans".to_string(),
+            recorded_inputs(Path::new(BUNDLED_SCANS), None, graph)
+                .context("the bundled scans (models/data/recorded_scans.mcap in the source tree) are missing; pass --scans <recording>")?,
+        ),
+    })
 }
 
 fn bar(total: u64, what: &str) -> ProgressBar {
@@ -250,29 +233,6 @@ fn bar(total: u64, what: &str) -> ProgressBar {
     }
     bar.set_message(what.to_string());
     bar
-}
-
-/// The lowered model (our IR, evaluated in fp32) against tract running the ONNX file itself.
-fn cross_check(model: &Path, graph: &ir::Graph, label: &str, inputs: &[Vec<f32>]) -> Result<()> {
-    anyhow::ensure!(!inputs.is_empty(), "no scans to check on");
-    let reference = TractReference::load(model, &graph.source.input_shape)?;
-    let mut agreement = Agreement::default();
-    let progress = bar(inputs.len() as u64, "checking");
-    for (index, scan) in inputs.iter().enumerate() {
-        let expected = reference.run(index, scan)?;
-        agreement.add(index, &expected, &ir::evaluate(graph, scan));
-        progress.inc(1);
-    }
-    progress.finish_and_clear();
-    let diffs: Vec<String> = agreement.max_abs_diff.iter().map(|d| format!("{d:.1e}")).collect();
-    println!("check: IR vs tract on {} {label}: max |diff| per output [{}]", agreement.scans, diffs.join(", "));
-    anyhow::ensure!(
-        agreement.max() <= CHECK_TOLERANCE,
-        "the lowered model disagrees with tract by {} on scan {} (tolerance {CHECK_TOLERANCE})",
-        agreement.max(),
-        agreement.worst_scan
-    );
-    Ok(())
 }
 
 /// A recording's scans, read with a progress bar and preprocessed onto the model's layout.

@@ -26,50 +26,17 @@ pub fn f32_literal(value: f32) -> TokenStream {
     }
 }
 
-/// How weight arrays appear in the generated text.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum WeightText {
-    /// Every value written out: the module compiles.
-    #[default]
-    Full,
-    /// Each array replaced by its length and sha256, so a snapshot of a large model stays
-    /// reviewable. Such a module is for reading, not for compiling.
-    Summarised,
-}
-
-/// sha256 (lower-case hex) of the little-endian bytes of `values`.
-pub fn f32_hash(values: &[f32]) -> String {
-    let mut hasher = Sha256::new();
-    for value in values {
-        hasher.update(value.to_le_bytes());
-    }
-    hex(&hasher.finalize())
+/// sha256 (lower-case hex) of `bytes`.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    hex(&Sha256::digest(bytes))
 }
 
 pub fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// The initialiser of a weight array of `rows` rows of `row_len` values (`rows == 1` gives a flat
-/// array).
-pub fn f32_array(values: &[f32], row_len: usize, text: WeightText) -> TokenStream {
-    if text == WeightText::Summarised {
-        let summary = format!("{} values, sha256 {}", values.len(), f32_hash(values));
-        return quote! { elided_weights!(#summary) };
-    }
-    let rows = values.chunks(row_len.max(1)).map(|row| {
-        let items = row.iter().map(|&v| f32_literal(v));
-        quote! { [#(#items),*] }
-    });
-    quote! { [#(#rows),*] }
-}
-
-/// A flat array initialiser (biases).
-pub fn f32_vector(values: &[f32], text: WeightText) -> TokenStream {
-    if text == WeightText::Summarised {
-        let summary = format!("{} values, sha256 {}", values.len(), f32_hash(values));
-        return quote! { elided_weights!(#summary) };
-    }
+/// A flat f32 array initialiser (biases).
+pub fn f32_vector(values: &[f32]) -> TokenStream {
     let items = values.iter().map(|&v| f32_literal(v));
     quote! { [#(#items),*] }
 }
@@ -84,43 +51,66 @@ pub fn int_literal(value: i64) -> TokenStream {
     }
 }
 
-/// sha256 (lower-case hex) of the little-endian bytes of integer `values` of `width` bytes each.
-pub fn int_hash(values: &[i64], width: usize) -> String {
-    let mut hasher = Sha256::new();
-    for value in values {
-        hasher.update(&value.to_le_bytes()[..width]);
-    }
-    hex(&hasher.finalize())
-}
-
-/// The initialiser of an int8 weight array of rows of `row_len` values (`rows == 1`: flat).
-pub fn i8_array(values: &[i8], row_len: usize, text: WeightText) -> TokenStream {
-    let wide: Vec<i64> = values.iter().map(|&v| v as i64).collect();
-    if text == WeightText::Summarised {
-        let summary = format!("{} values, sha256 {}", values.len(), int_hash(&wide, 1));
-        return quote! { elided_weights!(#summary) };
-    }
-    let rows = wide.chunks(row_len.max(1)).map(|row| {
-        let items = row.iter().map(|&v| int_literal(v));
-        quote! { [#(#items),*] }
-    });
-    quote! { [#(#rows),*] }
-}
-
 /// A flat int32 array initialiser (biases, multipliers, shifts).
-pub fn i32_vector(values: &[i32], text: WeightText) -> TokenStream {
-    int_vector(&values.iter().map(|&v| v as i64).collect::<Vec<_>>(), 4, text)
+pub fn i32_vector(values: &[i32]) -> TokenStream {
+    int_vector(&values.iter().map(|&v| v as i64).collect::<Vec<_>>())
 }
 
-/// A flat integer array initialiser of `width`-byte values (the width is only used by the
-/// summary's hash).
-pub fn int_vector(values: &[i64], width: usize, text: WeightText) -> TokenStream {
-    if text == WeightText::Summarised {
-        let summary = format!("{} values, sha256 {}", values.len(), int_hash(values, width));
-        return quote! { elided_weights!(#summary) };
-    }
+/// A flat integer array initialiser.
+pub fn int_vector(values: &[i64]) -> TokenStream {
     let items = values.iter().map(|&v| int_literal(v));
     quote! { [#(#items),*] }
+}
+
+/// Widest line [`pack_arrays`] makes.
+const PACKED_WIDTH: usize = 100;
+
+/// prettyplease prints a long array one element per line; this puts runs of numeric elements
+/// (lines holding one literal and a comma, at the same indentation) on shared lines of at most
+/// [`PACKED_WIDTH`] characters. Only whitespace changes, so the tokens are the same.
+pub fn pack_arrays(text: &str) -> String {
+    fn element(line: &str) -> Option<(usize, &str)> {
+        let item = line.trim_start();
+        let indent = line.len() - item.len();
+        let literal = item.strip_suffix(',')?;
+        let digits = literal.strip_prefix('-').unwrap_or(literal);
+        let numeric = digits.starts_with(|c: char| c.is_ascii_digit()) && digits.chars().all(|c| c.is_ascii_alphanumeric() || c == '.' || c == '_' || c == '-' || c == '+');
+        numeric.then_some((indent, item))
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut row = String::new();
+    let mut row_indent = None;
+    let flush = |out: &mut String, row: &mut String| {
+        if !row.is_empty() {
+            out.push_str(row);
+            out.push('\n');
+            row.clear();
+        }
+    };
+    for line in text.lines() {
+        match element(line) {
+            Some((indent, item)) => {
+                if row_indent != Some(indent) || row.len() + 1 + item.len() > PACKED_WIDTH {
+                    flush(&mut out, &mut row);
+                    row_indent = Some(indent);
+                }
+                if row.is_empty() {
+                    row.push_str(&line[..indent]);
+                } else {
+                    row.push(' ');
+                }
+                row.push_str(item);
+            }
+            None => {
+                flush(&mut out, &mut row);
+                row_indent = None;
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+    }
+    flush(&mut out, &mut row);
+    out
 }
 
 #[cfg(test)]
@@ -138,8 +128,18 @@ mod tests {
     }
 
     #[test]
-    fn hash_is_sha256_of_little_endian_bytes() {
+    fn hash_is_sha256_of_the_bytes() {
         // 1.0f32 is the bytes 00 00 80 3f; `printf '\x00\x00\x80\x3f' | sha256sum` gives:
-        assert_eq!(f32_hash(&[1.0]), "e00e5eb9444182f352323374ef4e08ebcb784725fdd4fd612d7730540b3e0c8c");
+        assert_eq!(sha256_hex(&1.0f32.to_le_bytes()), "e00e5eb9444182f352323374ef4e08ebcb784725fdd4fd612d7730540b3e0c8c");
+    }
+
+    #[test]
+    fn packing_joins_numeric_elements_only() {
+        let text = "static A: [i32; 3] = [\n    1,\n    -2,\n    3.5e-3,\n];\nfn f() {\n    g(\n        x,\n    );\n}\n";
+        let packed = pack_arrays(text);
+        assert_eq!(packed, "static A: [i32; 3] = [\n    1, -2, 3.5e-3,\n];\nfn f() {\n    g(\n        x,\n    );\n}\n");
+        let long: String = (0..100).map(|i| format!("    {i},\n")).collect();
+        assert!(pack_arrays(&long).lines().all(|l| l.len() <= PACKED_WIDTH), "rows are wrapped");
+        assert_eq!(pack_arrays(&long).split(',').count(), 101, "no element lost");
     }
 }

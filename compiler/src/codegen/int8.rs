@@ -8,64 +8,31 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-use super::helpers::{f32_literal, i32_vector, i8_array, int_literal, int_vector, usize_literal};
-use super::{const_ident, doc_lines, emit_metadata, emit_source_consts, ident, math, CodegenError, Module, Options};
-use crate::arena::{ArenaPlan, ArenaStep};
+use super::helpers::{f32_literal, i32_vector, int_literal, int_vector, usize_literal};
+use super::{const_ident, ident, math, CodegenError, WeightsFile};
 use crate::ir::Activation;
-use crate::quantize::fixed::{ExactScale, F64_SIGNIFICANT_BITS};
-use crate::quantize::{QKind, QLayer, Requantization, ScaleOrigin};
+use crate::plan::{ArenaPlan, ArenaStep};
+use crate::quantize::fixed::F64_SIGNIFICANT_BITS;
+use crate::quantize::{QKind, QLayer, Requantization, ScaleOrigin, INT8_CODES, Q15_ONE};
 
-/// Entries of the output lookup table: one per int8 code.
-pub const INT8_CODES: usize = 256;
-/// Full scale of a Q15 fixed-point value (1.0 is 32767).
-pub const Q15_ONE: i32 = 32767;
-
-/// Generates the int8 module for `plan`.
-pub fn generate(plan: &ArenaPlan, options: &Options) -> Result<Module, CodegenError> {
-    let names = layer_names(plan);
-    let header = emit_header(plan, &names);
-    let consts = emit_consts(plan);
-    let metadata = emit_metadata(&plan.graph.metadata);
+/// Scratch, entry points, every layer and the integer kernels; the weight matrices go into
+/// `weights`.
+pub(super) fn emit_body(plan: &ArenaPlan, names: &[String], weights: &mut WeightsFile) -> Result<TokenStream, CodegenError> {
     let scratch = emit_scratch();
-    let entry = emit_entry_points(plan, &names);
-    let layers = plan.steps.iter().map(|step| emit_layer(&plan.graph.layers[step.layer], step, &names[step.layer], options)).collect::<Result<Vec<_>, _>>()?;
+    let entry = emit_entry_points(plan, names);
+    let layers = plan.steps.iter().map(|step| emit_layer(&plan.graph.layers[step.layer], step, &names[step.layer], weights)).collect::<Result<Vec<_>, _>>()?;
     let uses = |rule: Requantization| plan.graph.layers.iter().any(|l| l.requantization == rule);
     let fixed = emit_fixed_point(uses(Requantization::Gemmlowp));
     let exact = uses(Requantization::RoundedDouble).then(emit_exact_f64_rounding);
-    let tanh = (plan.graph.output_activation == Activation::Tanh).then(math::emit_tanh);
-    let tokens = quote! {
-        #header
-        #consts
-        #metadata
+    let tanh = (plan.graph.output_activation == Activation::Tanh && plan.graph.activation_output.is_none()).then(math::emit_tanh);
+    Ok(quote! {
         #scratch
         #entry
         #(#layers)*
         #fixed
         #exact
         #tanh
-    };
-    let file: syn::File = syn::parse2(tokens)?;
-    let text = prettyplease::unparse(&file);
-    Ok(Module { file, text })
-}
-
-/// `conv1`, `conv2`, ..., `dense1`, ...: the same names as the fp32 module (Flatten has none here).
-fn layer_names(plan: &ArenaPlan) -> Vec<String> {
-    let (mut convs, mut denses) = (0, 0);
-    plan.graph
-        .layers
-        .iter()
-        .map(|layer| match layer.kind {
-            QKind::Conv1d { .. } => {
-                convs += 1;
-                format!("conv{convs}")
-            }
-            QKind::Dense { .. } => {
-                denses += 1;
-                format!("dense{denses}")
-            }
-        })
-        .collect()
+    })
 }
 
 fn describe(layer: &QLayer) -> String {
@@ -78,45 +45,38 @@ fn describe(layer: &QLayer) -> String {
     }
 }
 
-fn emit_header(plan: &ArenaPlan, names: &[String]) -> TokenStream {
+/// The header lines particular to an int8 module: the input quantization, the scales' origin and
+/// the scheme.
+pub(super) fn header_notes(plan: &ArenaPlan) -> Vec<String> {
     let graph = &plan.graph;
     let source = &graph.source;
     let output = graph.output_params();
     let mut lines = vec![
-        format!("{} compiled to int8 by tinylidar-compile {}: do not edit by hand.", source.file_name, env!("CARGO_PKG_VERSION")),
-        String::new(),
-        format!("- Source model: `{}`, sha256 `{}`", source.file_name, source.sha256),
         format!(
-            "- Input `{}`: {} values, quantized `q = clamp(round(x / {:e}) {} {}, -128, 127)` (round half away from zero); output `{}`: {} values",
+            "- Input `{}` quantized `q = clamp(round(x / {:e}) {} {}, -128, 127)` (round half away from zero); output `{}`",
             source.input_name,
-            graph.input_len(),
             graph.input.scale,
             if graph.input.zero_point < 0 { '-' } else { '+' },
             graph.input.zero_point.unsigned_abs(),
             source.output_name,
-            graph.output_len()
-        ),
-        format!("- Parameters: {}; multiply-accumulates per inference: {}", graph.params, graph.macs),
-        format!(
-            "- RAM: {} B arena (the caller's [`Scratch`]) + a {} B row buffer on the stack; input {} B (f32) or {} B (int8)",
-            plan.arena_bytes,
-            plan.row_buffer_bytes(),
-            4 * graph.input_len(),
-            graph.input_len()
         ),
         format!(
-            "- Flash: {} B of weights (int8), biases (int32) and requantization multipliers and shifts (int32) in `static` arrays, plus code",
-            graph.weight_bytes()
-        ),
-        format!(
-            "- {}; the output is int8 at scale {:e}, zero point {}, then {} in f32",
+            "- {}; the output is int8 at scale {:e}, zero point {}, then {}",
             match &graph.scales {
                 ScaleOrigin::Calibrated(c) => format!("Calibration: {} over {} scans ({})", c.describe_method(), c.scans, c.source),
                 origin => format!("Scales: {}", origin.describe()),
             },
             output.scale,
             output.zero_point,
-            graph.output_activation.name()
+            match graph.activation_output {
+                Some(q) => format!(
+                    "{} by the model's own int8 table (`TANH_INT8`, output scale {:e}, zero point {}), dequantized to f32",
+                    graph.output_activation.name(),
+                    q.scale,
+                    q.zero_point
+                ),
+                None => format!("{} in f32", graph.output_activation.name()),
+            }
         ),
         String::new(),
         "Scheme: TensorFlow Lite int8. Weights symmetric per output channel in [-127, 127]; activations".to_string(),
@@ -135,49 +95,12 @@ fn emit_header(plan: &ArenaPlan, names: &[String]) -> TokenStream {
             "exactly in integers by `requantize_f64` (the factor stored as its f64 mantissa and shift).".to_string(),
         ]);
     }
-    lines.extend([
-        String::new(),
-        "Layers (offsets into the arena):".to_string(),
-        String::new(),
-        "| layer | op | output scale | zero point | reads | writes | in place |".to_string(),
-        "|---|---|---|---|---|---|---|".to_string(),
-    ]);
-    for (step, name) in plan.steps.iter().zip(names) {
-        let layer = &graph.layers[step.layer];
-        lines.push(format!(
-            "| {name} | {}, {} | {:e} | {} | {}..{} | {}..{} | {} |",
-            describe(layer),
-            layer.activation.name(),
-            layer.output.scale,
-            layer.output.zero_point,
-            step.reads.offset,
-            step.reads.end(),
-            step.writes.offset,
-            step.writes.end(),
-            if step.in_place { "yes" } else { "no" }
-        ));
-    }
-    lines.extend([
-        String::new(),
-        "Uses `core` only: no heap, no std, no unsafe; integer-only between the input quantization and the".to_string(),
-        "output dequantization.".to_string(),
-    ]);
-    let docs = doc_lines(&lines);
-    quote! {
-        #docs
-        #![forbid(unsafe_code)]
-        #![allow(clippy::excessive_precision, clippy::unreadable_literal, clippy::approx_constant)]
-    }
+    lines
 }
 
-fn emit_consts(plan: &ArenaPlan) -> TokenStream {
+/// The constants particular to an int8 module: arena, quantization, output tables.
+pub(super) fn emit_consts(plan: &ArenaPlan) -> TokenStream {
     let graph = &plan.graph;
-    let source = &graph.source;
-    let (positions, channels) = graph.input_shape.positions_and_channels();
-    let source_consts = emit_source_consts(source, positions, channels, graph.output_len());
-    let params = usize_literal(graph.params);
-    let macs = usize_literal(graph.macs);
-    let weight_bytes = usize_literal(graph.weight_bytes());
     let arena = usize_literal(plan.arena_bytes);
     let input_at = usize_literal(plan.input.offset);
     let output_at = usize_literal(plan.output().offset);
@@ -186,14 +109,8 @@ fn emit_consts(plan: &ArenaPlan) -> TokenStream {
     let output = graph.output_params();
     let output_scale = f32_literal(output.scale);
     let output_zero = int_literal(output.zero_point as i64);
-    let lut = (graph.output_activation == Activation::Tanh).then(|| {
-        let table: Vec<i64> = (0..INT8_CODES)
-            .map(|i| {
-                let q = (i as i32 - 128) as i8;
-                ((output.dequantize(q) as f64).tanh() * Q15_ONE as f64).round() as i64
-            })
-            .collect();
-        let items = table.iter().map(|&v| int_literal(v));
+    let lut = graph.tables.tanh_q15.as_ref().map(|table| {
+        let items = table.iter().map(|&v| int_literal(v as i64));
         let codes = usize_literal(INT8_CODES);
         let one = int_literal(Q15_ONE as i64);
         quote! {
@@ -219,17 +136,8 @@ fn emit_consts(plan: &ArenaPlan) -> TokenStream {
         }
     });
     quote! {
-        #source_consts
-        /// Trainable parameters of the float model.
-        pub const PARAMS: usize = #params;
-        /// Multiply-accumulates per inference.
-        pub const MACS: usize = #macs;
-        /// Bytes of int8 weights, int32 biases, multipliers and shifts in flash.
-        pub const WEIGHT_BYTES: usize = #weight_bytes;
-        /// Bytes of the activation arena, the only RAM the model needs besides its input and output.
+        /// Bytes of the activation arena ([`Scratch`]).
         pub const ARENA_BYTES: usize = #arena;
-        /// Bytes of [`Scratch`] (the arena).
-        pub const SCRATCH_BYTES: usize = core::mem::size_of::<Scratch>();
         /// The input quantization: `q = round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT`.
         pub const INPUT_QUANT_SCALE: f32 = #input_scale;
         pub const INPUT_ZERO_POINT: i32 = #input_zero;
@@ -277,8 +185,11 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
         let function = ident(&names[step.layer]);
         quote! { #function(arena); }
     });
-    let finish = match plan.graph.output_activation {
-        Activation::Tanh => quote! { tanh(dequantize_output(q)) },
+    let finish = match (plan.graph.output_activation, plan.graph.activation_output) {
+        // The model's own int8 tanh output, dequantized as its DEQUANTIZE does (with the TFLite
+        // TANH output scale 2^-7 the product is exact, so f32 and LiteRT's f64 agree).
+        (_, Some(_)) => quote! { ACTIVATION_OUTPUT_SCALE * (TANH_INT8[(q as i32 - INT8_MIN) as usize] as i32 - ACTIVATION_OUTPUT_ZERO_POINT) as f32 },
+        (Activation::Tanh, None) => quote! { tanh(dequantize_output(q)) },
         _ => quote! { dequantize_output(q) },
     };
     let q15 = (plan.graph.output_activation == Activation::Tanh).then(|| {
@@ -357,15 +268,16 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
     }
 }
 
-fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -> Result<TokenStream, CodegenError> {
+fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: &mut WeightsFile) -> Result<TokenStream, CodegenError> {
     let function = ident(name);
-    let [read_at, write_at, weight, bias, zero_point, clamp_min, clamp_max, out_channels, row_len] =
-        ["READ_AT", "WRITE_AT", "WEIGHT", "BIAS", "OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS", "ROW_LEN"].map(|what| const_ident(name, what));
+    let [read_at, write_at, weight, weight_at, bias, zero_point, clamp_min, clamp_max, out_channels, row_len] =
+        ["READ_AT", "WRITE_AT", "WEIGHT", "WEIGHT_AT", "BIAS", "OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS", "ROW_LEN"]
+            .map(|what| const_ident(name, what));
     let channels = layer.kind.out_channels();
     let [read_v, write_v, channels_v, row_v] = [step.reads.offset, step.writes.offset, channels, layer.kind.row_len()].map(usize_literal);
-    let weights = i8_array(&layer.weight, layer.kind.row_len(), options.weights);
-    let biases = i32_vector(&layer.bias, options.weights);
-    let (requant_consts, requantize) = emit_requantization(layer, name, options)?;
+    let at = usize_literal(weights.push_i8(&layer.weight));
+    let biases = i32_vector(&layer.bias);
+    let (requant_consts, requantize) = emit_requantization(layer, name)?;
     let zero_v = int_literal(layer.output.zero_point as i64);
     let [min_v, max_v] = [layer.clamp.0, layer.clamp.1].map(|v| int_literal(v as i64));
     let clamp_doc = if layer.activation == Activation::Relu { " Output clamp: the fused ReLU (the zero point) and int8's top." } else { " Output clamp: int8's range." };
@@ -374,8 +286,10 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -
         const #write_at: usize = #write_v;
         const #out_channels: usize = #channels_v;
         const #row_len: usize = #row_v;
-        /// Weights `[out_channel][row]`, int8, symmetric per output channel.
-        static #weight: [[i8; #row_len]; #out_channels] = #weights;
+        /// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+        /// symmetric per output channel.
+        const #weight_at: usize = #at;
+        static #weight: &[u8] = weights(#weight_at, #out_channels * #row_len);
         /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
         static #bias: [i32; #out_channels] = #biases;
         #requant_consts
@@ -409,7 +323,7 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -
                 quote! {
                     let window = &arena[start..start + #kernel_c * #in_channels_c];
                     for (c, y) in row.iter_mut().enumerate() {
-                        let acc = #bias[c] + dot_i8(window, &#weight[c]);
+                        let acc = #bias[c] + dot_i8(window, &#weight[c * #row_len..][..#row_len]);
                         *y = #requantize;
                     }
                 }
@@ -417,7 +331,7 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -
                 quote! {
                     for (c, y) in row.iter_mut().enumerate() {
                         let mut acc = #bias[c];
-                        for (tap, taps) in #weight[c].chunks_exact(#in_channels_c).enumerate() {
+                        for (tap, taps) in #weight[c * #row_len..][..#row_len].chunks_exact(#in_channels_c).enumerate() {
                             let at = start + tap * #dilation_c * #in_channels_c;
                             acc += dot_i8(&arena[at..at + #in_channels_c], taps);
                         }
@@ -477,7 +391,7 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -
                 #[doc = #doc]
                 fn #function(arena: &mut [i8; ARENA_BYTES]) {
                     for c in 0..#out_channels {
-                        let acc = #bias[c] + dot_i8(&arena[#read_at..#read_at + #in_features_c], &#weight[c]);
+                        let acc = #bias[c] + dot_i8(&arena[#read_at..#read_at + #in_features_c], &#weight[c * #row_len..][..#row_len]);
                         arena[#write_at + c] = #requantize;
                     }
                 }
@@ -488,13 +402,13 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, options: &Options) -
 
 /// The per-channel requantization constants of one layer and the expression that applies them to
 /// `acc` for output channel `c`.
-fn emit_requantization(layer: &QLayer, name: &str, options: &Options) -> Result<(TokenStream, TokenStream), CodegenError> {
+fn emit_requantization(layer: &QLayer, name: &str) -> Result<(TokenStream, TokenStream), CodegenError> {
     let [zero_point, clamp_min, clamp_max, out_channels] = ["OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS"].map(|what| const_ident(name, what));
     Ok(match layer.requantization {
         Requantization::Gemmlowp => {
             let [multiplier, shift] = ["MULTIPLIER", "SHIFT"].map(|what| const_ident(name, what));
-            let multipliers = i32_vector(&layer.requant.iter().map(|r| r.multiplier).collect::<Vec<_>>(), options.weights);
-            let shifts = i32_vector(&layer.requant.iter().map(|r| r.shift).collect::<Vec<_>>(), options.weights);
+            let multipliers = i32_vector(&layer.requant.iter().map(|r| r.multiplier).collect::<Vec<_>>());
+            let shifts = i32_vector(&layer.requant.iter().map(|r| r.shift).collect::<Vec<_>>());
             (
                 quote! {
                     /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
@@ -506,15 +420,12 @@ fn emit_requantization(layer: &QLayer, name: &str, options: &Options) -> Result<
         }
         Requantization::RoundedDouble => {
             let [mantissa, shift] = ["SCALE_MANTISSA", "SCALE_SHIFT"].map(|what| const_ident(name, what));
-            let mut exact = Vec::with_capacity(layer.requant.len());
-            for c in 0..layer.requant.len() {
-                let scale = layer.effective_scale(c);
-                exact.push(ExactScale::from_f64(scale).ok_or_else(|| CodegenError::Unsupported {
-                    what: format!("layer {}: requantization factor {scale:e} of channel {c} is outside what the exact f64 rounding handles", layer.name),
-                })?);
+            let exact = &layer.exact_scale;
+            if exact.len() != layer.requant.len() {
+                return Err(CodegenError::Unsupported { what: format!("layer {}: {} exact scales for {} channels", layer.name, exact.len(), layer.requant.len()) });
             }
-            let mantissas = int_vector(&exact.iter().map(|e| e.mantissa as i64).collect::<Vec<_>>(), 8, options.weights);
-            let shifts = int_vector(&exact.iter().map(|e| e.shift as i64).collect::<Vec<_>>(), 4, options.weights);
+            let mantissas = int_vector(&exact.iter().map(|e| e.mantissa as i64).collect::<Vec<_>>());
+            let shifts = int_vector(&exact.iter().map(|e| e.shift as i64).collect::<Vec<_>>());
             (
                 quote! {
                     /// Requantization factors s_in s_w[c] / s_out per output channel as the exact f64
@@ -536,17 +447,17 @@ fn emit_fixed_point(gemmlowp: bool) -> TokenStream {
         /// single i32 running sum of i32 products does not (integer sums are exact in any order).
         const DOT_I8_LANES: usize = 32;
 
-        /// Integer dot product: i8 x i8 products summed in i32 (no overflow: |x w| <= 2^14 and rows
-        /// are far shorter than 2^31 / 2^14).
+        /// Integer dot product of int8 `x` with int8 weights `w` (stored as bytes): products summed in
+        /// i32 (no overflow: |x w| <= 2^14 and rows are far shorter than 2^31 / 2^14).
         #[inline(always)]
-        fn dot_i8(x: &[i8], w: &[i8]) -> i32 {
+        fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
             let mut lanes = [0i32; DOT_I8_LANES];
             let x_chunks = x.chunks_exact(DOT_I8_LANES);
             let w_chunks = w.chunks_exact(DOT_I8_LANES);
-            let tail: i32 = x_chunks.remainder().iter().zip(w_chunks.remainder()).map(|(&a, &b)| a as i32 * b as i32).sum();
+            let tail: i32 = x_chunks.remainder().iter().zip(w_chunks.remainder()).map(|(&a, &b)| a as i32 * b as i8 as i32).sum();
             for (xs, ws) in x_chunks.zip(w_chunks) {
                 for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
-                    *lane += (a as i16 * b as i16) as i32;
+                    *lane += (a as i16 * b as i8 as i16) as i32;
                 }
             }
             lanes.iter().sum::<i32>() + tail

@@ -6,13 +6,13 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use crate::ir::{Activation, Op};
-use crate::plan::Plan;
+use crate::plan::PingPongPlan;
 
 /// Lanes of the dot product's partial sums. Eight independent accumulators let LLVM vectorise the
 /// loop (float addition is not associative, so it will not reorder a single running sum).
 pub const DOT_LANES: usize = 8;
 
-pub fn emit_helpers(plan: &Plan) -> TokenStream {
+pub fn emit_helpers(plan: &PingPongPlan) -> TokenStream {
     let uses = |wanted: Activation| plan.graph.nodes.iter().any(|node| node.op.activation() == wanted);
     let uses_dense_or_conv = plan.graph.nodes.iter().any(|node| !matches!(node.op, Op::Flatten { .. }));
     let dot = uses_dense_or_conv.then(emit_dot);
@@ -24,19 +24,28 @@ pub fn emit_helpers(plan: &Plan) -> TokenStream {
 fn emit_dot() -> TokenStream {
     let lanes = proc_macro2::Literal::usize_unsuffixed(DOT_LANES);
     quote! {
+        /// Bytes of one f32 weight in [`WEIGHTS`] (little-endian).
+        const F32_BYTES: usize = 4;
+
         /// Lanes of partial sums in [`dot`]; independent sums let the loop vectorise.
         const DOT_LANES: usize = #lanes;
 
-        /// Dot product of two equally long slices.
+        /// The f32 whose little-endian bytes start `bytes` (an unaligned load on little-endian targets).
         #[inline(always)]
-        fn dot(a: &[f32], b: &[f32]) -> f32 {
+        fn f32_at(bytes: &[u8]) -> f32 {
+            f32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]])
+        }
+
+        /// Dot product of `a` with the little-endian f32 weights `w` (`4 * a.len()` bytes).
+        #[inline(always)]
+        fn dot(a: &[f32], w: &[u8]) -> f32 {
             let mut lanes = [0.0f32; DOT_LANES];
             let a_chunks = a.chunks_exact(DOT_LANES);
-            let b_chunks = b.chunks_exact(DOT_LANES);
-            let tail: f32 = a_chunks.remainder().iter().zip(b_chunks.remainder()).map(|(x, y)| x * y).sum();
-            for (x, y) in a_chunks.zip(b_chunks) {
-                for ((lane, x), y) in lanes.iter_mut().zip(x).zip(y) {
-                    *lane += x * y;
+            let w_chunks = w.chunks_exact(DOT_LANES * F32_BYTES);
+            let tail: f32 = a_chunks.remainder().iter().zip(w_chunks.remainder().chunks_exact(F32_BYTES)).map(|(x, y)| x * f32_at(y)).sum();
+            for (x, y) in a_chunks.zip(w_chunks) {
+                for ((lane, x), y) in lanes.iter_mut().zip(x).zip(y.chunks_exact(F32_BYTES)) {
+                    *lane += x * f32_at(y);
                 }
             }
             lanes.iter().sum::<f32>() + tail

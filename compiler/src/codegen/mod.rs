@@ -1,10 +1,20 @@
-//! Code generation: a memory [`Plan`] becomes one standalone Rust module.
+//! Code generation: a memory [`Plan`] (fp32 or int8) and its [`Report`] become one standalone Rust
+//! module plus the binary file of its weight matrices.
 //!
 //! Tokens are built with `quote`, parsed into a `syn::File` and printed with prettyplease. One
-//! `emit_*` function per construct; numbers become tokens only in [`helpers`]. The emitted module
-//! uses `core` only (no alloc, no std, no unsafe), keeps weights in `static` arrays (flash on an MCU)
-//! and runs fixed-shape loops whose bounds are named constants.
+//! `emit_*` function per construct; numbers become tokens only in [`helpers`]. What is common to
+//! both precisions (the doc header, the model constants, the metadata, the weights file) is emitted
+//! here; [`fp32`] and [`int8`] emit their scratch, entry points, layers and kernels. The module uses
+//! `core` only (no alloc, no std, no unsafe) and runs fixed-shape loops whose bounds are named
+//! constants.
+//!
+//! Weight matrices live in a sibling file (`<module>.weights.bin`, see [`Module::weights`]) that the
+//! module reads with `include_bytes!`: int8 weights as bytes, fp32 weights as little-endian f32
+//! decoded where they are used (decoding them at compile time would cost rustc seconds). Its length
+//! is checked at compile time and its sha256 is in the header. Biases, requantization constants and
+//! tables stay in the text.
 
+mod fp32;
 pub mod helpers;
 pub mod int8;
 mod math;
@@ -12,29 +22,64 @@ mod math;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
 
-use crate::ir::{Activation, Conv1d, Dense, Node, NodeId, Op, Source};
+use crate::ir::Source;
 use crate::metadata::{Entry, Metadata, Origin};
-use crate::plan::{Location, Plan, Step};
+use crate::plan::Plan;
+use crate::quantize::ScaleOrigin;
 use crate::report::Report;
-pub use helpers::WeightText;
-use helpers::{f32_array, f32_vector, usize_literal};
+use helpers::usize_literal;
 
 /// Code generation options.
 #[derive(Debug, Clone, Default)]
 pub struct Options {
-    pub weights: WeightText,
+    /// The module's name, which names its weights file `<name>.weights.bin`. Default: the source
+    /// model's file stem, plus `_int8` for a calibrated int8 module or `_litert` / `_tflm` for a
+    /// pre-quantized one (the names build.rs gives its modules).
+    pub name: Option<String>,
 }
 
-/// The generated module: its syntax tree and its printed text.
+impl Options {
+    /// Options for a module called `name` (written as `<name>.rs`).
+    pub fn named(name: impl Into<String>) -> Options {
+        Options { name: Some(name.into()) }
+    }
+}
+
+/// The generated module: its syntax tree, its printed text and its weights file.
 #[derive(Clone)]
 pub struct Module {
+    /// The module's name; [`Module::weights_file_name`] derives from it.
+    pub name: String,
     pub file: syn::File,
     pub text: String,
+    /// The bytes of the weights file the text includes (`include_bytes!`), to be written next to
+    /// the module file ([`crate::emit::write_module`] does).
+    pub weights: Vec<u8>,
+}
+
+impl Module {
+    /// The weights file's name, relative to the module file: `<name>.weights.bin`.
+    pub fn weights_file_name(&self) -> String {
+        weights_file_name(&self.name)
+    }
+
+    /// Bytes the compiler writes for this module: text plus weights file.
+    pub fn total_bytes(&self) -> usize {
+        self.text.len() + self.weights.len()
+    }
+}
+
+fn weights_file_name(module: &str) -> String {
+    format!("{module}.weights.bin")
 }
 
 impl std::fmt::Debug for Module {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Module").field("text_len", &self.text.len()).finish_non_exhaustive()
+        f.debug_struct("Module")
+            .field("name", &self.name)
+            .field("text_len", &self.text.len())
+            .field("weights_len", &self.weights.len())
+            .finish_non_exhaustive()
     }
 }
 
@@ -48,58 +93,102 @@ pub enum CodegenError {
     Unsupported { what: String },
 }
 
-/// Generates the module for `plan`.
-pub fn generate(plan: &Plan, report: &Report, options: &Options) -> Result<Module, CodegenError> {
-    let names = LayerNames::new(plan);
-    let header = emit_header(plan, report, &names);
-    let consts = emit_model_consts(plan, report);
-    let metadata = emit_metadata(&plan.graph.metadata);
-    let scratch = emit_scratch(plan);
-    let predict = emit_predict(plan, &names);
-    let layers = plan.steps.iter().map(|step| emit_layer(plan.graph.node(step.node), &names.of(step.node), options));
-    let helpers = math::emit_helpers(plan);
-    let tokens = quote! {
-        #header
-        #consts
-        #metadata
-        #scratch
-        #predict
-        #(#layers)*
-        #helpers
-    };
-    let file: syn::File = syn::parse2(tokens)?;
-    let text = prettyplease::unparse(&file);
-    Ok(Module { file, text })
+/// The weight matrices of every layer, one after another, as they go into the weights file.
+#[derive(Debug, Default)]
+pub(crate) struct WeightsFile {
+    bytes: Vec<u8>,
 }
 
-/// Per-node identifiers: `conv1`, `conv2`, `flatten1`, `dense1`, ... counted per kind, so the
-/// names match how people describe these networks.
-struct LayerNames(Vec<String>);
+impl WeightsFile {
+    /// Appends int8 values; returns their byte offset.
+    pub(crate) fn push_i8(&mut self, values: &[i8]) -> usize {
+        let at = self.bytes.len();
+        self.bytes.extend(values.iter().map(|&v| v as u8));
+        at
+    }
 
-impl LayerNames {
-    fn new(plan: &Plan) -> Self {
-        let mut counts = std::collections::HashMap::new();
-        let names = plan
+    /// Appends f32 values, little-endian; returns their byte offset.
+    pub(crate) fn push_f32(&mut self, values: &[f32]) -> usize {
+        let at = self.bytes.len();
+        for v in values {
+            self.bytes.extend_from_slice(&v.to_le_bytes());
+        }
+        at
+    }
+}
+
+/// The name a module gets when [`Options::name`] is not set.
+pub fn default_name(plan: &Plan) -> String {
+    let stem = crate::emit::module_name(std::path::Path::new(&plan.source().file_name));
+    match plan {
+        Plan::Fp32(_) => stem,
+        Plan::Int8(p) => match &p.graph.scales {
+            ScaleOrigin::Calibrated(_) => format!("{stem}_int8"),
+            ScaleOrigin::File { runtime } => format!("{stem}_{}", runtime.tag()),
+        },
+    }
+}
+
+/// Generates the module for `plan`.
+pub fn generate(plan: &Plan, report: &Report, options: &Options) -> Result<Module, CodegenError> {
+    let name = options.name.clone().unwrap_or_else(|| default_name(plan));
+    let names = layer_names(plan);
+    let mut weights = WeightsFile::default();
+    let (notes, consts, body) = match plan {
+        Plan::Fp32(p) => (fp32::header_notes(), fp32::emit_consts(p), fp32::emit_body(p, &names, &mut weights)),
+        Plan::Int8(p) => (int8::header_notes(p), int8::emit_consts(p), int8::emit_body(p, &names, &mut weights)?),
+    };
+    let sha256 = helpers::sha256_hex(&weights.bytes);
+    let header = emit_header(report, &names, &notes, &weights_file_name(&name), weights.bytes.len(), &sha256);
+    let common = emit_model_consts(plan.source(), report);
+    let metadata = emit_metadata(plan.metadata());
+    let weights_file = emit_weights_file(&name, weights.bytes.len(), &sha256);
+    let tokens = quote! {
+        #header
+        #common
+        #consts
+        #metadata
+        #weights_file
+        #body
+    };
+    let file: syn::File = syn::parse2(tokens)?;
+    let text = helpers::pack_arrays(&prettyplease::unparse(&file));
+    Ok(Module { name, file, text, weights: weights.bytes })
+}
+
+/// Per-layer identifiers, aligned with the report's rows: `conv1`, `conv2`, `flatten1` (fp32
+/// only), `dense1`, ... counted per kind, so the names match how people describe these networks.
+fn layer_names(plan: &Plan) -> Vec<String> {
+    let kinds: Vec<&str> = match plan {
+        Plan::Fp32(p) => p
             .graph
             .nodes
             .iter()
-            .map(|node| {
-                let kind = match node.op {
-                    Op::Conv1d(_) => "conv",
-                    Op::Flatten { .. } => "flatten",
-                    Op::Dense(_) => "dense",
-                };
-                let count = counts.entry(kind).or_insert(0usize);
-                *count += 1;
-                format!("{kind}{count}")
+            .map(|node| match node.op {
+                crate::ir::Op::Conv1d(_) => "conv",
+                crate::ir::Op::Flatten { .. } => "flatten",
+                crate::ir::Op::Dense(_) => "dense",
             })
-            .collect();
-        LayerNames(names)
-    }
-
-    fn of(&self, id: NodeId) -> String {
-        self.0[id.0].clone()
-    }
+            .collect(),
+        Plan::Int8(p) => p
+            .graph
+            .layers
+            .iter()
+            .map(|layer| match layer.kind {
+                crate::quantize::QKind::Conv1d { .. } => "conv",
+                crate::quantize::QKind::Dense { .. } => "dense",
+            })
+            .collect(),
+    };
+    let mut counts = std::collections::HashMap::new();
+    kinds
+        .into_iter()
+        .map(|kind| {
+            let count = counts.entry(kind).or_insert(0usize);
+            *count += 1;
+            format!("{kind}{count}")
+        })
+        .collect()
 }
 
 pub(crate) fn ident(name: &str) -> Ident {
@@ -118,48 +207,61 @@ pub(crate) fn doc_lines(lines: &[String]) -> TokenStream {
     quote! { #(#lines)* }
 }
 
-fn emit_header(plan: &Plan, report: &Report, names: &LayerNames) -> TokenStream {
-    let source = &plan.graph.source;
+/// The `//!` header: what the module is, from the report, plus the precision's own notes.
+fn emit_header(report: &Report, names: &[String], notes: &[String], weights_file: &str, weights_len: usize, sha256: &str) -> TokenStream {
+    use crate::report::thousands;
     let mut lines = vec![
-        format!("{} compiled by tinylidar-compile {}: do not edit by hand.", source.file_name, env!("CARGO_PKG_VERSION")),
+        format!("{} compiled to {} by tinylidar-compile {}: do not edit by hand.", report.model, report.precision, env!("CARGO_PKG_VERSION")),
         String::new(),
-        format!("- Source model: `{}`, sha256 `{}`", source.file_name, source.sha256),
+        format!("- Source model: `{}`, sha256 `{}`", report.model, report.sha256),
         format!(
-            "- Input `{}`: {} positions x {} channels, channels-last (`[position][channel]`); output `{}`: {} values",
-            source.input_name,
-            report.input_len,
-            report.input_channels,
-            source.output_name,
-            report.output_len
+            "- Input: {} positions x {} channels, channels-last (`[position][channel]`); output: {} values",
+            report.input_len, report.input_channels, report.output_len
         ),
-        format!("- Parameters: {}; multiply-accumulates per inference: {}", report.params, report.macs),
+        format!("- Parameters: {}; multiply-accumulates per inference: {}", thousands(report.params), thousands(report.macs)),
         format!(
-            "- RAM: {} B of scratch (the caller's [`Scratch`]) + {} B input + {} B output",
-            report.scratch_bytes, report.input_bytes, report.output_bytes
+            "- RAM: {} B of scratch (the caller's [`Scratch`]) + {} B input + {} B output (f32){}",
+            thousands(report.scratch_bytes),
+            report.input_bytes,
+            report.output_bytes,
+            report.quantization.as_ref().map_or(String::new(), |q| format!(", + a {} B row buffer on the stack", q.row_buffer_bytes))
         ),
-        format!("- Flash: {} B of weights in `static` arrays, plus code", report.weight_bytes),
-        "- Precision: fp32, the same maths as the ONNX model; only the summation order differs.".to_string(),
-        String::new(),
-        "Layers:".to_string(),
-        String::new(),
-        "| layer | op | input | output | params | MACs |".to_string(),
-        "|---|---|---|---|---|---|".to_string(),
+        format!(
+            "- Flash: {} B of constants plus code; the weight matrices ({} B) are in `{weights_file}` (sha256 `{sha256}`), next to this file",
+            thousands(report.weight_bytes),
+            thousands(weights_len)
+        ),
     ];
-    for (id, layer) in plan.graph.ids().zip(&report.layers) {
-        lines.push(format!(
-            "| {} | {} | {} | {} | {} | {} |",
-            names.of(id),
-            layer.op,
-            layer.input,
-            layer.output,
-            layer.params,
-            layer.macs
-        ));
+    lines.extend(notes.iter().cloned());
+    let int8 = report.quantization.is_some();
+    lines.extend([String::new(), "Layers:".to_string(), String::new()]);
+    if int8 {
+        lines.push("| layer | op | input | output | params | MACs | flash B | output scale | zero point | reads | writes | in place |".to_string());
+        lines.push("|---|---|---|---|---|---|---|---|---|---|---|---|".to_string());
+    } else {
+        lines.push("| layer | op | input | output | params | MACs | flash B |".to_string());
+        lines.push("|---|---|---|---|---|---|---|".to_string());
+    }
+    for (layer, name) in report.layers.iter().zip(names) {
+        let mut row = format!("| {name} | {} | {} | {} | {} | {} | {} |", layer.op, layer.input, layer.output, layer.params, layer.macs, layer.flash_bytes);
+        if let Some(q) = &layer.int8 {
+            row.push_str(&format!(
+                " {:e} | {} | {}..{} | {}..{} | {} |",
+                q.output_scale,
+                q.output_zero_point,
+                q.reads[0],
+                q.reads[1],
+                q.writes[0],
+                q.writes[1],
+                if q.in_place { "yes" } else { "no" }
+            ));
+        }
+        lines.push(row);
     }
     lines.extend([
         String::new(),
         "Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]".to_string(),
-        "the caller owns (put it in a `static` cell on an MCU: it is too large for a small stack).".to_string(),
+        "the caller owns (a `static` cell on an MCU keeps it off a small stack).".to_string(),
     ]);
     let docs = doc_lines(&lines);
     quote! {
@@ -169,11 +271,11 @@ fn emit_header(plan: &Plan, report: &Report, names: &LayerNames) -> TokenStream 
     }
 }
 
-/// The constants every generated module (fp32 or int8) starts with: where it came from and its
-/// input and output sizes.
-pub(crate) fn emit_source_consts(source: &Source, input_len: usize, input_channels: usize, output_len: usize) -> TokenStream {
+/// The constants every generated module starts with: where it came from, its sizes and costs.
+fn emit_model_consts(source: &Source, report: &Report) -> TokenStream {
     let (file, sha) = (&source.file_name, &source.sha256);
-    let [input_len, input_channels, output_len] = [input_len, input_channels, output_len].map(usize_literal);
+    let [input_len, input_channels, output_len, params, macs, weight_bytes] =
+        [report.input_len, report.input_channels, report.output_len, report.params, report.macs, report.weight_bytes].map(usize_literal);
     quote! {
         /// File name of the ONNX model this module was compiled from.
         pub const SOURCE_MODEL: &str = #file;
@@ -185,29 +287,37 @@ pub(crate) fn emit_source_consts(source: &Source, input_len: usize, input_channe
         pub const INPUT_CHANNELS: usize = #input_channels;
         /// Values [`predict`] returns.
         pub const OUTPUT_LEN: usize = #output_len;
-    }
-}
-
-fn emit_model_consts(plan: &Plan, report: &Report) -> TokenStream {
-    let source_consts = emit_source_consts(&plan.graph.source, report.input_len, report.input_channels, report.output_len);
-    let params = usize_literal(report.params);
-    let macs = usize_literal(report.macs);
-    let weight_bytes = usize_literal(report.weight_bytes);
-    let [ping, pong] = plan.declared_scratch_elements().map(usize_literal);
-    quote! {
-        #source_consts
-        /// Trainable parameters of the model.
+        /// Trainable parameters of the (float) model.
         pub const PARAMS: usize = #params;
         /// Multiply-accumulates per inference.
         pub const MACS: usize = #macs;
-        /// Bytes of weights and biases in flash.
+        /// Bytes of weights, biases and requantization constants in flash.
         pub const WEIGHT_BYTES: usize = #weight_bytes;
-        /// Elements of the first scratch buffer (the largest activation written there).
-        pub const PING_LEN: usize = #ping;
-        /// Elements of the second scratch buffer.
-        pub const PONG_LEN: usize = #pong;
         /// Bytes of [`Scratch`], the only RAM the model needs besides its input and output.
         pub const SCRATCH_BYTES: usize = core::mem::size_of::<Scratch>();
+    }
+}
+
+/// The weights file: its name, length (checked at compile time) and sha256, and the const slicer
+/// every layer takes its matrix with.
+fn emit_weights_file(name: &str, len: usize, sha256: &str) -> TokenStream {
+    let file = weights_file_name(name);
+    let len = usize_literal(len);
+    quote! {
+        /// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
+        pub const WEIGHTS_FILE: &str = #file;
+        /// sha256 of [`WEIGHTS_FILE`]'s bytes.
+        pub const WEIGHTS_SHA256: &str = #sha256;
+        /// Bytes of [`WEIGHTS_FILE`].
+        pub const WEIGHTS_LEN: usize = #len;
+        /// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
+        /// flash. A file of another length does not compile.
+        static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!(#file);
+
+        /// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
+        const fn weights(at: usize, len: usize) -> &'static [u8] {
+            WEIGHTS.split_at(at).1.split_at(len).0
+        }
     }
 }
 
@@ -243,212 +353,4 @@ pub(crate) fn emit_metadata(metadata: &Metadata) -> TokenStream {
         float("SPEED_SCALE_MPS", "See [`SPEED_OFFSET_MPS`].", metadata.speed.scale, "tinylidar.output.speed.scale"),
     ];
     quote! { #(#items)* }
-}
-
-fn emit_scratch(_plan: &Plan) -> TokenStream {
-    quote! {
-        /// Working memory of [`predict`]: two buffers that layers write in turn (ping-pong). A layer's
-        /// input is dead once it has run, so no activation needs a buffer of its own.
-        pub struct Scratch {
-            ping: [f32; PING_LEN],
-            pong: [f32; PONG_LEN],
-        }
-
-        impl Scratch {
-            /// Zeroed scratch; `const` so it can live in a `static`.
-            pub const fn new() -> Self {
-                Scratch { ping: [0.0; PING_LEN], pong: [0.0; PONG_LEN] }
-            }
-        }
-
-        impl Default for Scratch {
-            fn default() -> Self {
-                Self::new()
-            }
-        }
-    }
-}
-
-fn location_tokens(location: Location, reading: bool) -> TokenStream {
-    match (location, reading) {
-        (Location::Input, _) => quote! { input },
-        (Location::Scratch(0), true) => quote! { &scratch.ping },
-        (Location::Scratch(0), false) => quote! { &mut scratch.ping },
-        (Location::Scratch(_), true) => quote! { &scratch.pong },
-        (Location::Scratch(_), false) => quote! { &mut scratch.pong },
-        (Location::Output, true) => quote! { &output },
-        (Location::Output, false) => quote! { &mut output },
-    }
-}
-
-fn emit_predict(plan: &Plan, names: &LayerNames) -> TokenStream {
-    let calls = plan.steps.iter().filter(|step| !matches!(plan.graph.node(step.node).op, Op::Flatten { .. })).map(|step: &Step| {
-        let function = ident(&names.of(step.node));
-        let reads = location_tokens(step.reads, true);
-        let writes = location_tokens(step.writes, false);
-        quote! { #function(#reads, #writes); }
-    });
-    let fits = plan
-        .steps
-        .iter()
-        .filter(|step| !matches!(plan.graph.node(step.node).op, Op::Flatten { .. }))
-        .filter_map(|step| {
-            let node = plan.graph.node(step.node);
-            let elements = usize_literal(node.output().elements());
-            match step.writes {
-                Location::Scratch(0) => Some(quote! { const _: () = assert!(#elements <= PING_LEN); }),
-                Location::Scratch(_) => Some(quote! { const _: () = assert!(#elements <= PONG_LEN); }),
-                Location::Output => Some(quote! { const _: () = assert!(#elements == OUTPUT_LEN); }),
-                Location::Input => None,
-            }
-        })
-        .collect::<Vec<_>>();
-    quote! {
-        /// Runs the model on one scan (`[position][channel]`, as [`INPUT_LEN`] x [`INPUT_CHANNELS`]
-        /// values) and returns its [`OUTPUT_LEN`] outputs.
-        pub fn predict(scan: &[f32; INPUT_LEN * INPUT_CHANNELS], scratch: &mut Scratch) -> [f32; OUTPUT_LEN] {
-            let input: &[f32] = scan;
-            let mut output = [0.0f32; OUTPUT_LEN];
-            #(#calls)*
-            output
-        }
-
-        // Every layer's output fits the buffer the memory plan gave it.
-        #(#fits)*
-    }
-}
-
-fn emit_layer(node: &Node, name: &str, options: &Options) -> TokenStream {
-    match &node.op {
-        Op::Conv1d(conv) => emit_conv1d(node, conv, name, options),
-        Op::Flatten { len, channels } => emit_flatten(node, *len, *channels, name),
-        Op::Dense(dense) => emit_dense(node, dense, name, options),
-    }
-}
-
-fn activation_call(activation: Activation, value: TokenStream) -> TokenStream {
-    match activation {
-        Activation::Identity => value,
-        Activation::Relu => quote! { relu(#value) },
-        Activation::Tanh => quote! { tanh(#value) },
-    }
-}
-
-fn describe(node: &Node, what: String) -> String {
-    format!(" {what} (ONNX node `{}`).", node.name)
-}
-
-fn emit_conv1d(node: &Node, conv: &Conv1d, name: &str, options: &Options) -> TokenStream {
-    let function = ident(name);
-    let [in_len, in_channels, out_len, out_channels, kernel, stride, dilation, weight, bias] =
-        ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "OUT_CHANNELS", "KERNEL", "STRIDE", "DILATION", "WEIGHT", "BIAS"].map(|what| const_ident(name, what));
-    let [in_len_v, in_channels_v, out_len_v, out_channels_v, kernel_v, stride_v, dilation_v] =
-        [conv.in_len, conv.in_channels, conv.out_len(), conv.out_channels, conv.kernel, conv.stride, conv.dilation].map(usize_literal);
-    let weights = f32_array(&conv.weight, conv.row_len(), options.weights);
-    let biases = f32_vector(&conv.bias, options.weights);
-    let doc = describe(
-        node,
-        format!(
-            "{name}: Conv1d {}x{} -> {}x{}, kernel {}, stride {}, dilation {}, {}",
-            conv.in_len,
-            conv.in_channels,
-            conv.out_len(),
-            conv.out_channels,
-            conv.kernel,
-            conv.stride,
-            conv.dilation,
-            conv.activation.name()
-        ),
-    );
-    let activated = activation_call(conv.activation, quote! { acc });
-    // With dilation 1 the receptive field of one output position is one contiguous run of
-    // kernel * in_channels inputs, the same length and order as a weight row: one dot product.
-    let body = if conv.dilation == 1 {
-        quote! {
-            for (position, out) in output.chunks_exact_mut(#out_channels).enumerate() {
-                let start = position * #stride * #in_channels;
-                let window = &input[start..start + #kernel * #in_channels];
-                for ((y, row), b) in out.iter_mut().zip(&#weight).zip(&#bias) {
-                    let acc = dot(window, row) + b;
-                    *y = #activated;
-                }
-            }
-        }
-    } else {
-        quote! {
-            for (position, out) in output.chunks_exact_mut(#out_channels).enumerate() {
-                for ((y, row), b) in out.iter_mut().zip(&#weight).zip(&#bias) {
-                    let mut acc = *b;
-                    for (tap, taps) in row.chunks_exact(#in_channels).enumerate() {
-                        let start = (position * #stride + tap * #dilation) * #in_channels;
-                        acc += dot(&input[start..start + #in_channels], taps);
-                    }
-                    *y = #activated;
-                }
-            }
-        }
-    };
-    quote! {
-        const #in_len: usize = #in_len_v;
-        const #in_channels: usize = #in_channels_v;
-        const #out_len: usize = #out_len_v;
-        const #out_channels: usize = #out_channels_v;
-        const #kernel: usize = #kernel_v;
-        const #stride: usize = #stride_v;
-        const #dilation: usize = #dilation_v;
-        // Valid padding: the last window ends inside the input.
-        const _: () = assert!((#out_len - 1) * #stride + (#kernel - 1) * #dilation < #in_len);
-
-        /// Weights `[out_channel][kernel_tap * in_channel]`, one row per output channel.
-        static #weight: [[f32; #kernel * #in_channels]; #out_channels] = #weights;
-        static #bias: [f32; #out_channels] = #biases;
-
-        #[doc = #doc]
-        fn #function(input: &[f32], output: &mut [f32]) {
-            let input = &input[..#in_len * #in_channels];
-            let output = &mut output[..#out_len * #out_channels];
-            #body
-        }
-    }
-}
-
-fn emit_flatten(node: &Node, len: usize, channels: usize, name: &str) -> TokenStream {
-    let doc = format!(
-        "{name}: Flatten {len}x{channels} -> {} (ONNX node `{}`) is free: channels-last data is already in flatten order.",
-        len * channels,
-        node.name
-    );
-    let marker = const_ident(name, "LEN");
-    let value = usize_literal(len * channels);
-    quote! {
-        #[doc = #doc]
-        #[allow(dead_code)]
-        const #marker: usize = #value;
-    }
-}
-
-fn emit_dense(node: &Node, dense: &Dense, name: &str, options: &Options) -> TokenStream {
-    let function = ident(name);
-    let [in_features, out_features, weight, bias] = ["IN_FEATURES", "OUT_FEATURES", "WEIGHT", "BIAS"].map(|what| const_ident(name, what));
-    let [in_v, out_v] = [dense.in_features, dense.out_features].map(usize_literal);
-    let weights = f32_array(&dense.weight, dense.in_features, options.weights);
-    let biases = f32_vector(&dense.bias, options.weights);
-    let doc = describe(node, format!("{name}: Dense {} -> {}, {}", dense.in_features, dense.out_features, dense.activation.name()));
-    let activated = activation_call(dense.activation, quote! { acc });
-    quote! {
-        const #in_features: usize = #in_v;
-        const #out_features: usize = #out_v;
-        /// Weights `[out_feature][in_feature]`, inputs in channels-last flatten order.
-        static #weight: [[f32; #in_features]; #out_features] = #weights;
-        static #bias: [f32; #out_features] = #biases;
-
-        #[doc = #doc]
-        fn #function(input: &[f32], output: &mut [f32]) {
-            let input = &input[..#in_features];
-            for ((y, row), b) in output[..#out_features].iter_mut().zip(&#weight).zip(&#bias) {
-                let acc = dot(input, row) + b;
-                *y = #activated;
-            }
-        }
-    }
 }

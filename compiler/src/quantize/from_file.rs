@@ -9,7 +9,7 @@
 
 use std::str::FromStr;
 
-use super::{assemble, check_activation, float_layer, FloatLayer, QGraph, QKind, QuantParams, QuantizeError, Requantization, ScaleOrigin, ACTIVATION_MAX, ACTIVATION_MIN};
+use super::{assemble, check_activation, float_layer, FloatLayer, OutputTables, QGraph, QKind, QuantParams, QuantizeError, Requantization, ScaleOrigin, ACTIVATION_MAX, ACTIVATION_MIN};
 use crate::import::prequantized::{FileQuantization, TensorQuant};
 use crate::ir::{Activation, Graph, Op};
 
@@ -27,6 +27,14 @@ impl Runtime {
         match self {
             Runtime::LiteRtReference => "LiteRT's reference kernels (BUILTIN_REF)",
             Runtime::TfliteMicro => "TensorFlow Lite Micro",
+        }
+    }
+
+    /// Short lower-case name, as the CLI's `--runtime` takes it: `litert` or `tflm`.
+    pub fn tag(self) -> &'static str {
+        match self {
+            Runtime::LiteRtReference => "litert",
+            Runtime::TfliteMicro => "tflm",
         }
     }
 
@@ -160,7 +168,9 @@ pub fn from_file(graph: &Graph, file: &FileQuantization, runtime: Runtime) -> Re
         output_activation,
         scales: ScaleOrigin::File { runtime },
         activation_output,
+        tables: OutputTables::default(),
         params: graph.params(),
         macs: graph.macs(),
-    })
+    }
+    .with_output_tables())
 }

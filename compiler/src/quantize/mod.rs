@@ -27,7 +27,7 @@ pub mod reference;
 use crate::ir::{Activation, Graph, Op, Shape, Source};
 use crate::metadata::Metadata;
 use calibrate::Ranges;
-use fixed::QuantizedMultiplier;
+use fixed::{ExactScale, QuantizedMultiplier};
 
 /// Largest magnitude of a symmetric int8 weight (TFLite leaves -128 unused for weights).
 pub const WEIGHT_MAX: i32 = 127;
@@ -164,6 +164,9 @@ pub struct QLayer {
     pub requant: Vec<QuantizedMultiplier>,
     /// How `requant` is applied.
     pub requantization: Requantization,
+    /// For [`Requantization::RoundedDouble`]: `s_in s_w[c] / s_out` per output channel as the exact
+    /// f64 the runtime multiplies by (empty for gemmlowp layers).
+    pub exact_scale: Vec<ExactScale>,
     pub input: QuantParams,
     pub output: QuantParams,
     /// Output clamp (the fused ReLU, or the full int8 range).
@@ -177,6 +180,11 @@ impl QLayer {
     /// multiplier.
     pub fn effective_scale(&self, channel: usize) -> f64 {
         self.input.scale as f64 * self.weight_scale[channel] as f64 / self.output.scale as f64
+    }
+
+    /// Bytes of this layer's constants in flash: int8 weights, int32 biases, requantization constants.
+    pub fn flash_bytes(&self) -> usize {
+        self.weight.len() + 4 * self.bias.len() + self.requantization.bytes_per_channel() * self.requant.len()
     }
 }
 
@@ -216,9 +224,26 @@ pub struct QGraph {
     /// pre-quantized TFLite model's TANH output, scale 1/128): the module then also offers that int8
     /// output, by the 256-entry table LiteRT builds.
     pub activation_output: Option<QuantParams>,
+    /// The output stage's lookup tables, built once here so the code generator only prints them.
+    pub tables: OutputTables,
     /// Float parameters and MACs of the source graph (for reports).
     pub params: usize,
     pub macs: usize,
+}
+
+/// Entries of an output lookup table: one per int8 code (`table[q + 128]`).
+pub const INT8_CODES: usize = 256;
+/// Full scale of a Q15 fixed-point value (1.0 is 32767).
+pub const Q15_ONE: i32 = 32767;
+
+/// Lookup tables of the output stage, indexed by `q + 128` for an int8 output code `q`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct OutputTables {
+    /// For an output tanh: `round(Q15_ONE * tanh(dequantized q))`, the FPU-free output.
+    pub tanh_q15: Option<Vec<i16>>,
+    /// For an output tanh with its own int8 quantization ([`QGraph::activation_output`]): the int8
+    /// tanh output, as TFLite's int8 TANH computes it.
+    pub tanh_int8: Option<Vec<i8>>,
 }
 
 impl QGraph {
@@ -238,14 +263,29 @@ impl QGraph {
     /// multiplier and shift, or a u64 mantissa and u32 shift), plus the activation output table.
     pub fn weight_bytes(&self) -> usize {
         let table = if self.activation_output.is_some() { 256 } else { 0 };
-        table + self.layers.iter().map(|l| l.weight.len() + 4 * l.bias.len() + l.requantization.bytes_per_channel() * l.requant.len()).sum::<usize>()
+        table + self.layers.iter().map(QLayer::flash_bytes).sum::<usize>()
     }
 
     /// For a graph whose final activation has its own int8 quantization ([`QGraph::activation_output`]):
     /// the activation's int8 output for every int8 input code (`table[q + 128]`), built the way
     /// TFLite's `LUTPopulateInt8` builds its TANH table, in f32:
     /// `clamp(round(tanh(s_in (q - z_in)) / s_out) + z_out)`, rounding half away from zero.
-    pub fn activation_table(&self) -> Option<[i8; 256]> {
+    pub fn activation_table(&self) -> Option<&[i8]> {
+        self.tables.tanh_int8.as_deref()
+    }
+
+    /// Builds [`QGraph::tables`] from the output quantization; every constructor of a `QGraph`
+    /// ends with it.
+    pub fn with_output_tables(mut self) -> QGraph {
+        let output = self.output_params();
+        self.tables.tanh_q15 = (self.output_activation == Activation::Tanh).then(|| {
+            (0..INT8_CODES).map(|i| ((output.dequantize((i as i32 - 128) as i8) as f64).tanh() * Q15_ONE as f64).round() as i16).collect()
+        });
+        self.tables.tanh_int8 = self.build_activation_table().map(|t| t.to_vec());
+        self
+    }
+
+    fn build_activation_table(&self) -> Option<[i8; 256]> {
         let out = self.activation_output?;
         let input = self.output_params();
         let inverse_scale = 1.0f32 / out.scale;
@@ -259,8 +299,13 @@ impl QGraph {
         Some(table)
     }
 
-    /// The float outputs for int8 outputs: dequantize, then the model's final activation.
+    /// The float outputs for int8 outputs, what the generated `predict` returns: for an int8
+    /// activation output, its table entry dequantized (what LiteRT's DEQUANTIZE returns); otherwise
+    /// dequantize, then the model's final activation in float.
     pub fn finish(&self, raw: &[i8]) -> Vec<f32> {
+        if let (Some(table), Some(quant)) = (self.activation_table(), self.activation_output) {
+            return raw.iter().map(|&q| quant.dequantize(table[(q as i32 + 128) as usize])).collect();
+        }
         let out = self.output_params();
         raw.iter().map(|&q| self.output_activation.apply(out.dequantize(q))).collect()
     }
@@ -274,6 +319,8 @@ pub enum QuantizeError {
     BiasOverflow { layer: String, channel: usize, value: f64, scale: f64 },
     #[error("layer {layer}: activation {activation} cannot be quantized here (only ReLU and identity inside the network, tanh at the output)")]
     Activation { layer: String, activation: &'static str },
+    #[error("layer {layer}: requantization factor {scale:e} of output channel {channel} is outside what the exact f64 rounding handles")]
+    ExactScale { layer: String, channel: usize, scale: f64 },
     #[error("the calibration ranges were collected for a different graph ({found} tensors for {expected} layers)")]
     RangeCount { found: usize, expected: usize },
 }
@@ -352,9 +399,11 @@ pub fn quantize(graph: &Graph, ranges: &Ranges) -> Result<QGraph, QuantizeError>
         output_activation,
         scales: ScaleOrigin::Calibrated(ranges.summary.clone()),
         activation_output: None,
+        tables: OutputTables::default(),
         params: graph.params(),
         macs: graph.macs(),
-    })
+    }
+    .with_output_tables())
 }
 
 fn quantize_layer(
@@ -419,6 +468,13 @@ pub(crate) fn assemble(
         Activation::Relu => output.zero_point.max(ACTIVATION_MIN),
         _ => ACTIVATION_MIN,
     };
+    let mut exact_scale = Vec::new();
+    if requantization == Requantization::RoundedDouble {
+        for c in 0..weight_scale.len() {
+            let scale = input.scale as f64 * weight_scale[c] as f64 / output.scale as f64;
+            exact_scale.push(ExactScale::from_f64(scale).ok_or_else(|| QuantizeError::ExactScale { layer: name.to_string(), channel: c, scale })?);
+        }
+    }
     Ok(QLayer {
         name: name.to_string(),
         kind,
@@ -427,6 +483,7 @@ pub(crate) fn assemble(
         bias: folded_bias,
         requant,
         requantization,
+        exact_scale,
         input,
         output,
         clamp: (lo as i8, ACTIVATION_MAX as i8),

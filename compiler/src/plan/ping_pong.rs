@@ -1,4 +1,4 @@
-//! Memory planning: which buffer every layer reads and writes, decided at compile time.
+//! fp32 memory plan: which of two scratch buffers every layer reads and writes.
 //!
 //! The IR is a chain, so a layer's input dies as soon as the layer has run. Two buffers used in turn
 //! (ping-pong) are therefore enough; each is as large as the largest activation that lands in it.
@@ -30,14 +30,14 @@ pub struct Step {
 /// The memory plan handed to the code generator: the graph, the execution steps and the sizes of the
 /// two scratch buffers in elements.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Plan {
+pub struct PingPongPlan {
     pub graph: Graph,
     pub steps: Vec<Step>,
     /// Elements of the ping and pong buffers (0 when a buffer is never used).
     pub scratch_elements: [usize; 2],
 }
 
-impl Plan {
+impl PingPongPlan {
     /// Elements each scratch buffer is declared with: an unused buffer still gets one element, so
     /// the generated arrays never have length zero.
     pub fn declared_scratch_elements(&self) -> [usize; 2] {
@@ -46,7 +46,7 @@ impl Plan {
 }
 
 /// Assigns buffers for a validated graph.
-pub fn plan(graph: Graph) -> Plan {
+pub fn plan(graph: Graph) -> PingPongPlan {
     let mut steps = Vec::with_capacity(graph.nodes.len());
     let mut scratch_elements = [0usize; 2];
     let mut current = Location::Input;
@@ -67,5 +67,5 @@ pub fn plan(graph: Graph) -> Plan {
         steps.push(Step { node: NodeId(index), reads: current, writes });
         current = writes;
     }
-    Plan { graph, steps, scratch_elements }
+    PingPongPlan { graph, steps, scratch_elements }
 }
