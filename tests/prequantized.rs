@@ -149,6 +149,54 @@ fn constants_equal_the_ones_tflite_derived() {
     }
 }
 
+/// A float-in/float-out int8 model (QUANTIZE, the int8 network, int8 TANH, DEQUANTIZE: the form of
+/// the paper's own TLN_L_int8.tflite), made by the TFLite converter and exported to QDQ by tf2onnx
+/// (models/quantized/FLOATIO.md). The generated `predict()` must return what LiteRT BUILTIN_REF
+/// returns, the dequantized int8 TANH output, as the same f32 bits on every recorded scan; and every
+/// stage on the way (input QUANTIZE, the int8 network, the TANH table) must match LiteRT's own int8
+/// tensors, which the reference file stores too.
+#[test]
+fn float_io_model_predicts_litert_float_outputs_bit_for_bit() {
+    use tinylidar::models::tinylidarnet_l_int8_floatio_qdq_litert as m;
+    let path = quantized_dir().join("tinylidarnet_l_int8_floatio_litert_ref.bin");
+    let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert_eq!(&bytes[..8], b"TLF32REF", "magic");
+    let word = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap());
+    let float = |at: usize| f32::from_le_bytes(bytes[at..at + 4].try_into().unwrap());
+    assert_eq!(word(8), 1, "version");
+    let (n, in_len, out_len) = (word(12) as usize, word(16) as usize, word(20) as usize);
+    assert_eq!((n, in_len, out_len), (400, m::INPUT_LEN, m::OUTPUT_LEN), "one row per recorded scan, the module's shapes");
+    assert_eq!(bytes.len(), 80 + n * (5 * in_len + 6 * out_len), "size");
+    let tflite = std::fs::read(quantized_dir().join("tinylidarnet_l_int8_floatio.tflite")).unwrap();
+    assert_eq!(tinylidar_compile::codegen::helpers::sha256_hex(&tflite), tinylidar_compile::codegen::helpers::hex(&bytes[48..80]), "the reference was made from this .tflite");
+    assert_eq!((float(24), word(28) as i32), (m::INPUT_QUANT_SCALE, m::INPUT_ZERO_POINT), "input quantization");
+    assert_eq!((float(32), word(36) as i32), (m::OUTPUT_QUANT_SCALE, m::OUTPUT_ZERO_POINT), "TANH input quantization");
+    assert_eq!((float(40), word(44) as i32), (m::ACTIVATION_OUTPUT_SCALE, m::ACTIVATION_OUTPUT_ZERO_POINT), "TANH output quantization");
+    let (a, b) = (80, 80 + 4 * n * in_len);
+    let (c, d) = (b + 4 * n * out_len, b + 4 * n * out_len + n * in_len);
+    let e = d + n * out_len;
+    let floats = |at: usize, len: usize| -> Vec<f32> { bytes[at..at + 4 * len].chunks_exact(4).map(|w| f32::from_le_bytes(w.try_into().unwrap())).collect() };
+    let ints = |at: usize, len: usize| -> Vec<i8> { bytes[at..at + len].iter().map(|&v| v as i8).collect() };
+    let mut scratch = Box::new(m::Scratch::new());
+    let (mut input_same, mut pre_same, mut tanh_same, mut out_same) = (0, 0, 0, 0);
+    for row in 0..n {
+        let scan: [f32; m::INPUT_LEN] = floats(a + 4 * row * in_len, in_len).try_into().unwrap();
+        let quantized: [i8; m::INPUT_LEN] = scan.map(m::quantize_input);
+        input_same += quantized.iter().zip(ints(c + row * in_len, in_len)).filter(|(x, y)| **x == *y).count();
+        let raw = m::predict_quantized(&quantized, &mut scratch);
+        pre_same += raw.iter().zip(ints(d + row * out_len, out_len)).filter(|(x, y)| **x == *y).count();
+        tanh_same += m::output_int8(&raw).iter().zip(ints(e + row * out_len, out_len)).filter(|(x, y)| **x == *y).count();
+        let ours = m::predict(&scan, &mut scratch);
+        let theirs = floats(b + 4 * row * out_len, out_len);
+        if ours.iter().map(|v| v.to_bits()).ne(theirs.iter().map(|v| v.to_bits())) {
+            eprintln!("scan {row}: predict {ours:?}, LiteRT {theirs:?}");
+        }
+        out_same += ours.iter().zip(&theirs).filter(|(x, y)| x.to_bits() == y.to_bits()).count();
+    }
+    println!("float-I/O L vs LiteRT BUILTIN_REF: QUANTIZE {input_same}/{}, TANH input {pre_same}/{}, TANH output {tanh_same}/{}, f32 output {out_same}/{}", n * in_len, n * out_len, n * out_len, n * out_len);
+    assert_eq!((input_same, pre_same, tanh_same, out_same), (n * in_len, n * out_len, n * out_len, n * out_len), "bit-identical with LiteRT on every recorded scan");
+}
+
 /// The second QDQ dialect: onnxruntime's `quantize_static` output (float input with a
 /// QuantizeLinear, Conv with an int32 bias, ReLU folded into the quantization range, Gemm, float
 /// Tanh and output), made by `models/ort_qdq.py` from the PyTorch-layout L. onnxruntime runs it in
