@@ -66,7 +66,7 @@ impl TractReference {
 }
 
 /// How closely two implementations agree over a set of scans.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Agreement {
     pub scans: usize,
     /// Largest absolute difference per output.
@@ -102,11 +102,6 @@ impl Agreement {
     }
 }
 
-impl Default for Agreement {
-    fn default() -> Self {
-        Agreement { scans: 0, max_abs_diff: Vec::new(), worst_scan: 0 }
-    }
-}
 
 /// Turns recorded scans into model inputs with the same preprocessing a driver runs
 /// (tinylidar-runtime): invalid ranges interpolated, clipped at the model's range_max, resampled from

@@ -428,7 +428,8 @@ fn quantize_layer(
         q_weight.extend(row.iter().map(|w| ((w / s_w).round() as i32).clamp(-WEIGHT_MAX, WEIGHT_MAX) as i8));
         let bias_scale = input.scale as f64 * s_w as f64;
         let b = (bias[c] as f64 / bias_scale).round();
-        if !(b.abs() < i32::MAX as f64 / 2.0) {
+        // NaN fails this test too.
+        if b.is_nan() || b.abs() >= i32::MAX as f64 / 2.0 {
             return Err(QuantizeError::BiasOverflow { layer: name.to_string(), channel: c, value: bias[c] as f64, scale: bias_scale });
         }
         q_bias.push(b as i64);
@@ -470,8 +471,8 @@ pub(crate) fn assemble(
     };
     let mut exact_scale = Vec::new();
     if requantization == Requantization::RoundedDouble {
-        for c in 0..weight_scale.len() {
-            let scale = input.scale as f64 * weight_scale[c] as f64 / output.scale as f64;
+        for (c, &s_w) in weight_scale.iter().enumerate() {
+            let scale = input.scale as f64 * s_w as f64 / output.scale as f64;
             exact_scale.push(ExactScale::from_f64(scale).ok_or_else(|| QuantizeError::ExactScale { layer: name.to_string(), channel: c, scale })?);
         }
     }

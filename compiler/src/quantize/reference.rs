@@ -81,11 +81,8 @@ pub fn accumulators(layer: &QLayer, x: &[i8]) -> Vec<i32> {
         }
         QKind::Dense { in_features, out_features } => (0..out_features)
             .map(|o| {
-                let mut acc = layer.bias[o];
-                for i in 0..in_features {
-                    acc += x[i] as i32 * layer.weight[o * row_len + i] as i32;
-                }
-                acc
+                let row = &layer.weight[o * row_len..o * row_len + in_features];
+                layer.bias[o] + x[..in_features].iter().zip(row).map(|(&x, &w)| x as i32 * w as i32).sum::<i32>()
             })
             .collect(),
     }
