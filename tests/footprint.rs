@@ -3,7 +3,7 @@
 //! that really links it.
 //!
 //! The test writes a small firmware crate into `CARGO_TARGET_TMPDIR`: a `no_std` library holding
-//! the module build.rs generated (`#[path]`), and three `#![no_main]` binaries, each an `entry`
+//! the committed generated module (`#[path]`), and three `#![no_main]` binaries, each an `entry`
 //! that runs one entry point of the model forever on inputs in RAM (opaque to the optimiser
 //! through `black_box`, results written with `write_volatile`):
 //!
@@ -400,7 +400,7 @@ fn write_firmware_crate(crate_dir: &Path) {
          [profile.fw-3]\ninherits = \"release\"\nopt-level = 3\n\n[workspace]\n",
     );
     std::fs::write(crate_dir.join("Cargo.toml"), manifest).expect("write Cargo.toml");
-    let module = Path::new(env!("OUT_DIR")).join("tinylidarnet_l_int8.rs");
+    let module = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/generated/modules/tinylidarnet_l_int8.rs");
     std::fs::write(
         src.join("lib.rs"),
         format!(

@@ -1,28 +1,56 @@
-//! The generated int8 modules (compiled by build.rs, really built and run here) against the
-//! compiler's reference int8 interpreter, bit for bit, and against tract's fp32 in physical units.
+//! The generated int8 modules (the committed ones in models/generated, really built and run here)
+//! against the compiler's reference int8 interpreter, bit for bit, and against tract's fp32 in
+//! physical units.
 
 mod common;
+
+use std::sync::OnceLock;
 
 use tinylidar::{models, CompiledInt8Model};
 use tinylidar_compile::check::TractReference;
 use tinylidar_compile::import::import_path;
 use tinylidar_compile::quantize::{self, reference, Choice, QGraph};
 
-/// The reference quantization of a bundled model, made the way build.rs makes the module's.
-fn reference_graph(model: &CompiledInt8Model, scans: &[Vec<f32>]) -> QGraph {
-    let graph = import_path(model.onnx.as_ref()).expect("bundled model imports");
-    quantize::calibrate_and_quantize(&graph, scans, Choice::Best, "bundled recorded scans", &mut |_, _| {})
-        .expect("bundled model quantizes")
-        .graph
+/// A bundled model's recorded scans (on its input layout) and its reference quantization, made the
+/// way its committed module was made (calibrated on those scans with the default method choice).
+struct Calibrated {
+    scans: Vec<Vec<f32>>,
+    graph: QGraph,
+}
+
+/// The [`Calibrated`] form of `model`. Calibration is the slow part of these tests, so every model
+/// is calibrated once per test binary (all of them on parallel threads, at the first call), not once
+/// per test.
+fn calibrated(model: &CompiledInt8Model) -> &'static Calibrated {
+    static ALL: OnceLock<Vec<Calibrated>> = OnceLock::new();
+    let all = ALL.get_or_init(|| {
+        std::thread::scope(|scope| {
+            let workers: Vec<_> = models::INT8_MODELS
+                .iter()
+                .map(|model| {
+                    scope.spawn(move || {
+                        let scans = common::scans_for_model(model.onnx.as_ref());
+                        let graph = import_path(model.onnx.as_ref()).expect("bundled model imports");
+                        let graph = quantize::calibrate_and_quantize(&graph, &scans, Choice::Best, "bundled recorded scans", &mut |_, _| {})
+                            .expect("bundled model quantizes")
+                            .graph;
+                        Calibrated { scans, graph }
+                    })
+                })
+                .collect();
+            workers.into_iter().map(|w| w.join().expect("calibration thread")).collect()
+        })
+    });
+    let index = models::INT8_MODELS.iter().position(|m| m.name == model.name).expect("a bundled int8 model");
+    &all[index]
 }
 
 #[test]
 fn generated_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_scan() {
     assert_eq!(models::INT8_MODELS.len(), 8, "every bundled model has an int8 module");
     for model in models::INT8_MODELS {
-        let scans = common::scans_for_model(model.onnx.as_ref());
+        let Calibrated { scans, graph } = calibrated(model);
         assert_eq!(scans.len(), common::RECORDED_SCANS);
-        let graph = reference_graph(model, &scans);
         let mut mismatches = 0;
         let mut float_diff = 0.0f32;
         for (index, scan) in scans.iter().enumerate() {
@@ -51,8 +79,7 @@ fn generated_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_
 #[test]
 fn generated_input_quantization_matches_the_reference_on_edge_values() {
     for model in models::INT8_MODELS {
-        let scans = common::scans_for_model(model.onnx.as_ref());
-        let graph = reference_graph(model, &scans);
+        let graph = &calibrated(model).graph;
         let s = graph.input.scale;
         let mut values = vec![0.0, -0.0, -1.0, 10.0, 10.5, 1e6, -1e6, 3e9, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, f32::MIN_POSITIVE];
         values.extend((0..=255).map(|k| (k as f32 + 0.5) * s));
@@ -181,8 +208,7 @@ fn qdq_export_runs_in_tract_within_one_step_per_layer() {
     use tinylidar_compile::quantize::QKind;
     let mut per_layer_failures = Vec::new();
     for model in models::INT8_MODELS {
-        let scans = common::scans_for_model(model.onnx.as_ref());
-        let graph = reference_graph(model, &scans);
+        let Calibrated { scans, graph } = calibrated(model);
         let inputs: Vec<Vec<i8>> = scans.iter().map(|s| reference::quantize_input(&graph, s)).collect();
         let traces: Vec<Vec<Vec<i8>>> = inputs.iter().map(|q| reference::run_layers(&graph, q)).collect();
         for (index, layer) in graph.layers.iter().enumerate() {

@@ -1,6 +1,6 @@
 //! The generated modules (fp32 and int8) build as a `no_std` library for `thumbv6m-none-eabi` (RP2040's Cortex-M0+),
-//! with `#![forbid(unsafe_code)]`. The test writes a small crate around the modules build.rs
-//! generated and runs `cargo build --target thumbv6m-none-eabi --release` on it.
+//! with `#![forbid(unsafe_code)]`. The test writes a small crate around the committed generated
+//! modules (`models/generated/modules/`) and runs `cargo build --target thumbv6m-none-eabi --release` on it.
 //!
 //! Needs the target: `rustup target add thumbv6m-none-eabi` (.ci/run installs it). Without it the
 //! test fails and says so.
@@ -10,7 +10,7 @@ use std::process::Command;
 
 #[test]
 fn generated_modules_build_for_thumbv6m() {
-    let out_dir = env!("OUT_DIR");
+    let modules = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/generated/modules");
     let crate_dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("thumbv6m-models");
     let src = crate_dir.join("src");
     std::fs::create_dir_all(&src).expect("temp dir");
@@ -21,7 +21,7 @@ fn generated_modules_build_for_thumbv6m() {
     .expect("write Cargo.toml");
     let mut lib = String::from("#![no_std]\n#![forbid(unsafe_code)]\n");
     for model in ["tinylidarnet_l", "tinylidarnet_s", "mlp256_s", "tiny_cnn", "tinylidarnet_l_int8", "tinylidarnet_s_int8", "mlp256_s_int8", "tiny_cnn_int8"] {
-        lib.push_str(&format!("#[path = {:?}]\npub mod {model};\n", Path::new(out_dir).join(format!("{model}.rs")).display().to_string()));
+        lib.push_str(&format!("#[path = {:?}]\npub mod {model};\n", modules.join(format!("{model}.rs")).display().to_string()));
     }
     std::fs::write(src.join("lib.rs"), lib).expect("write lib.rs");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());

@@ -1,7 +1,7 @@
-//! Snapshots of the generated code (stored in snapshots/; review changes with `cargo insta review`):
-//! the full text of the tiny test model, and every bundled model with its weight arrays summarised
-//! as length + sha256 so the snapshot stays reviewable. The full text of the bundled models is
-//! compiled and run against tract in tract_agreement.rs.
+//! Snapshots of the generated code of the tiny test model (stored in snapshots/; review changes with
+//! `cargo insta review`), in fp32 and int8. The bundled models' generated code is committed in full
+//! (models/generated/modules/), compared with the compiler's output by compiler/tests/generated_modules.rs,
+//! and run against tract and the references by the other tests.
 
 mod common;
 
@@ -25,17 +25,8 @@ fn tiny_model_full_text() {
     settings().bind(|| insta::assert_snapshot!("tiny_cnn", text));
 }
 
-#[test]
-fn bundled_models_with_summarised_weights() {
-    for model in ["tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_l", "mlp256_m", "mlp256_s", "tinylidarnet_l_torch"] {
-        let text = generated(&format!("models/{model}.onnx"), WeightText::Summarised);
-        assert!(text.contains("elided_weights!"), "{model}: weights are summarised");
-        settings().bind(|| insta::assert_snapshot!(model, text));
-    }
-}
-
-/// The int8 module, calibrated on the bundled recorded scans with the default method choice (as
-/// build.rs and the CLI do).
+/// The int8 module, calibrated on the bundled recorded scans with the default method choice (as the
+/// CLI does, and as the committed modules were made).
 fn generated_int8(relative: &str, weights: WeightText) -> String {
     use tinylidar_compile::quantize::Choice;
     let path = common::repo_path(relative);
@@ -51,34 +42,4 @@ fn generated_int8(relative: &str, weights: WeightText) -> String {
 fn tiny_model_int8_full_text() {
     let text = generated_int8("tests/data/models/tiny_cnn.onnx", WeightText::Full);
     settings().bind(|| insta::assert_snapshot!("tiny_cnn_int8", text));
-}
-
-#[test]
-fn bundled_models_int8_with_summarised_weights() {
-    for model in ["tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_l", "mlp256_m", "mlp256_s"] {
-        let text = generated_int8(&format!("models/{model}.onnx"), WeightText::Summarised);
-        assert!(text.contains("elided_weights!"), "{model}: weights are summarised");
-        assert!(!text.contains("f32; ROW") && text.contains("dot_i8"), "{model}: integer layers");
-        settings().bind(|| insta::assert_snapshot!(format!("{model}_int8"), text));
-    }
-}
-
-/// A pre-quantized fixture compiled with its own scales, once per TFLite runtime it reproduces (the
-/// LiteRT one differs in its Dense requantization, `requantize_f64`).
-#[test]
-fn prequantized_fixtures_with_summarised_weights() {
-    use tinylidar_compile::quantize::from_file::Runtime;
-    for model in ["tinylidarnet_s", "mlp256_s"] {
-        let path = common::repo_path(&format!("models/quantized/{model}_int8_qdq.onnx"));
-        let imported = tinylidar_compile::import::import(&path).expect("imports");
-        let file = imported.quantization.as_ref().expect("a QDQ file");
-        for (runtime, tag) in [(Runtime::LiteRtReference, "litert"), (Runtime::TfliteMicro, "tflm")] {
-            let text = tinylidar_compile::compile_prequantized(&imported.graph, file, runtime, &Options { weights: WeightText::Summarised })
-                .expect("compiles")
-                .module
-                .text;
-            assert_eq!(text.contains("fn requantize_f64"), runtime == Runtime::LiteRtReference, "{model} {tag}");
-            settings().bind(|| insta::assert_snapshot!(format!("{model}_int8_qdq_{tag}"), text));
-        }
-    }
 }

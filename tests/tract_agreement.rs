@@ -1,4 +1,4 @@
-//! The generated Rust (compiled by build.rs, really built and run here) against tract running the
+//! The generated Rust (the committed modules in models/generated, really built and run here) against tract running the
 //! ONNX file, on the project's recorded scans (models/data/recorded_scans.mcap). Bound: max |difference| <= 1e-4 on every output.
 
 mod common;
