@@ -15,6 +15,9 @@ use tinylidar_compile::{codegen, emit, ir, metadata, quantize, report};
 /// The project's standard recorded scans (400 Hokuyo UST-10LX scans recorded in the simulator on a
 /// held-out track, see models/data/README.md), used when no --scans is given.
 const BUNDLED_SCANS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../models/data/recorded_scans.mcap");
+/// The tinylidar source tree this compiler was built from: the `--target` templates and the crates
+/// they depend on.
+const SOURCE_TREE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 /// The generated code must agree with tract to this absolute difference on every output.
 const CHECK_TOLERANCE: f32 = 1e-4;
 
@@ -48,9 +51,19 @@ struct CompileArgs {
     /// The ONNX model to compile.
     #[arg(required = true)]
     model: Option<PathBuf>,
-    /// Where to write the generated module (default: `<model stem>.rs` in the current folder).
+    /// Where to write the generated module (default: `<model stem>.rs` in the current folder); with
+    /// --target, the folder of the crate.
     #[arg(short, long, value_name = "FILE")]
     out: Option<PathBuf>,
+    /// Write a complete crate instead of a module: the template `targets/<TARGET>/` with the
+    /// generated module as its model, into the folder --out (e.g. `--target host`: a binary that runs
+    /// the model on a recording and prints the commands).
+    #[arg(long, requires = "out")]
+    target: Option<String>,
+    /// With --target: the tinylidar source tree holding the templates and the crates they depend on
+    /// (default: the one this compiler was built from).
+    #[arg(long, value_name = "DIR", requires = "target")]
+    tinylidar_src: Option<PathBuf>,
     /// Also write the report as JSON to this file (`-` for standard output).
     #[arg(long, value_name = "FILE")]
     report_json: Option<PathBuf>,
@@ -149,7 +162,6 @@ fn compile(args: CompileArgs) -> Result<()> {
             std::fs::write(path, json + "\n").with_context(|| format!("cannot write {}", path.display()))?;
         }
     }
-    let out = args.out.unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(&model))));
     let module = match (args.precision, &scans) {
         (Precision::Int8, Some((label, inputs))) => {
             if args.scans.is_none() {
@@ -167,8 +179,22 @@ fn compile(args: CompileArgs) -> Result<()> {
         }
         _ => compiled.module,
     };
-    emit::write_module(&module, &out)?;
-    println!("wrote {} ({} KiB)", out.display(), module.text.len() / 1024);
+    write_output(&args, &model, &module)
+}
+
+/// Writes the module where --out says, or with --target the crate around it.
+fn write_output(args: &CompileArgs, model: &Path, module: &codegen::Module) -> Result<()> {
+    let Some(target) = &args.target else {
+        let out = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(model))));
+        emit::write_module(module, &out)?;
+        println!("wrote {} ({} KiB)", out.display(), module.text.len() / 1024);
+        return Ok(());
+    };
+    let dir = args.out.as_deref().context("--target needs --out <DIR>")?;
+    let source_tree = args.tinylidar_src.clone().unwrap_or_else(|| PathBuf::from(SOURCE_TREE));
+    let spec = emit::target::TargetSpec { target, source_tree: &source_tree, model };
+    let emitted = emit::target::emit_crate(&spec, module, dir)?;
+    println!("wrote the `{target}` crate to {} (model: {}); build it with `cargo build --release --manifest-path {}`", emitted.dir.display(), emitted.module.display(), emitted.manifest.display());
     Ok(())
 }
 
@@ -199,10 +225,7 @@ fn compile_prequantized(args: &CompileArgs, model: &Path, graph: ir::Graph, file
         };
         check_against_file(model, &graph, file, &compiled.plan.graph, &label, &inputs)?;
     }
-    let out = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(model))));
-    emit::write_module(&compiled.module, &out)?;
-    println!("wrote {} ({} KiB)", out.display(), compiled.module.text.len() / 1024);
-    Ok(())
+    write_output(args, model, &compiled.module)
 }
 
 /// Our int8 model (the reference interpreter, which the generated code matches bit for bit) against

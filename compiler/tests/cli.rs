@@ -106,3 +106,67 @@ fn prequantized_model_compiles_with_its_own_scales_and_is_checked_against_tract(
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.contains("is pre-quantized (QDQ)") && stderr.contains("compile the float model"), "{stderr}");
 }
+
+#[test]
+fn target_host_writes_a_complete_crate_and_refuses_a_foreign_folder() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_target_host");
+    let _ = std::fs::remove_dir_all(&dir);
+    let output = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "--target", "host", "--out"]).arg(&dir).output().expect("runs");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
+    assert!(stdout.contains("wrote the `host` crate to"), "{stdout}");
+    let manifest = std::fs::read_to_string(dir.join("Cargo.toml")).expect("Cargo.toml written");
+    let runtime = Path::new(env!("CARGO_MANIFEST_DIR")).join("../runtime").canonicalize().expect("runtime");
+    assert!(manifest.contains(&format!("path = \"{}\"", runtime.display())), "runtime dependency made absolute:\n{manifest}");
+    assert!(!manifest.contains("\"../"), "no relative path left:\n{manifest}");
+    for file in ["src/main.rs", "src/config.rs", "Cargo.lock", "tinylidar-target.toml"] {
+        assert!(dir.join(file).is_file(), "{file} written");
+    }
+    let module = std::fs::read_to_string(dir.join("src/model/model.rs")).expect("model written");
+    assert!(module.contains("tiny_cnn.onnx compiled to int8"), "the generated module is the model");
+
+    // Emitting again into an emitted crate is fine; into a foreign non-empty folder it is not.
+    let again = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "--precision", "fp32", "--target", "host", "--out"]).arg(&dir).output().expect("runs");
+    assert!(again.status.success(), "{}", String::from_utf8_lossy(&again.stderr));
+    let replaced = std::fs::read_to_string(dir.join("src/model/model.rs")).expect("model");
+    assert!(replaced.contains("fn predict") && !replaced.contains("compiled to int8"), "the fp32 module replaced the int8 one");
+    let foreign = dir.join("src");
+    let refused = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "--target", "host", "--out"]).arg(&foreign).output().expect("runs");
+    assert_eq!(refused.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(stderr.contains("refusing to write into") && stderr.contains("src"), "{stderr}");
+
+    let unknown = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "--target", "pico9", "--out"]).arg(dir.join("x")).output().expect("runs");
+    assert_eq!(unknown.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&unknown.stderr);
+    assert!(stderr.contains("unknown target `pico9`") && stderr.contains("available: host"), "{stderr}");
+}
+
+/// The template and example crates carry a committed copy of `tiny_cnn.onnx` compiled to int8 so
+/// they build as they are; it must be what the compiler writes today. To refresh it after a code
+/// generator change: `cargo run -p tinylidar-compile -- tests/data/models/tiny_cnn.onnx -o
+/// targets/host/src/model/model.rs` and the same for `examples/no_std/src/model/model.rs`.
+#[test]
+fn committed_default_models_are_current() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_default_model");
+    let _ = std::fs::remove_dir_all(&dir);
+    let output = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "-o"]).arg(dir.join("model.rs")).output().expect("runs");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let fresh = files(&dir);
+    assert!(fresh.iter().any(|(name, _)| name == "model.rs"), "model.rs written");
+    for folder in ["targets/host/src/model", "examples/no_std/src/model"] {
+        let committed = files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(folder));
+        assert!(committed == fresh, "{folder} is not what the compiler writes for tests/data/models/tiny_cnn.onnx today; regenerate it (see this test's doc)");
+    }
+}
+
+/// The files of a folder, sorted by name, with their bytes.
+fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .expect("folder exists")
+        .map(|e| e.expect("entry"))
+        .map(|e| (e.file_name().to_string_lossy().into_owned(), std::fs::read(e.path()).expect("readable")))
+        .collect();
+    files.sort();
+    files
+}

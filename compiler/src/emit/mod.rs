@@ -1,6 +1,9 @@
-//! Emit: writes a generated module to disk.
+//! Emit: writes a generated module to disk, alone ([`write_module`]) or inside a complete crate
+//! made from a `targets/` template ([`target::emit_crate`]).
 
 use std::path::{Path, PathBuf};
+
+pub mod target;
 
 use crate::codegen::Module;
 

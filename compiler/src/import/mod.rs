@@ -541,7 +541,8 @@ impl<'m> Lowering<'m> {
             KernelFormat::HWIO => (spatial_rank + 1, spatial_rank, 0),
             KernelFormat::OHWI => (0, spatial_rank + 1, 1),
         };
-        if kshape.len() != spatial_rank + 2 || kshape[o_axis] != out_channels || kshape[i_axis] != channels {
+        let taps_axis = s_first + time_slot;
+        if kshape.len() != spatial_rank + 2 || kshape[o_axis] != out_channels || kshape[i_axis] != channels || kshape[taps_axis] != k {
             return Err(format!("kernel shape {kshape:?} ({:?}) does not match {channels} in / {out_channels} out channels", conv.kernel_fmt));
         }
         let mut weight = Vec::with_capacity(out_channels * k * channels);
@@ -552,7 +553,7 @@ impl<'m> Lowering<'m> {
                     index.iter_mut().for_each(|i| *i = 0);
                     index[o_axis] = oc;
                     index[i_axis] = ic;
-                    index[s_first + time_slot] = tap;
+                    index[taps_axis] = tap;
                     weight.push(kernel[index.as_slice()]);
                 }
             }

@@ -77,7 +77,15 @@ struct Constant {
 
 fn decode(tensor: &pb::TensorProto) -> Result<Constant, String> {
     let name = &tensor.name;
-    let count: usize = tensor.dims.iter().map(|&d| d.max(0) as usize).product();
+    if let Some(d) = tensor.dims.iter().find(|&&d| d < 0) {
+        return Err(format!("initializer `{name}` has a negative dimension {d} in shape {:?}", tensor.dims));
+    }
+    let count = tensor
+        .dims
+        .iter()
+        .try_fold(1usize, |n, &d| usize::try_from(d).ok().and_then(|d| n.checked_mul(d)))
+        .filter(|&n| n.checked_mul(8).is_some())
+        .ok_or_else(|| format!("initializer `{name}` has an impossibly large shape {:?}", tensor.dims))?;
     let raw = &tensor.raw_data;
     let (mut ints, mut floats) = (Vec::new(), Vec::new());
     let dt = tensor.data_type;
@@ -136,6 +144,16 @@ fn attribute_int(node: &pb::NodeProto, name: &str) -> Option<i64> {
     node.attribute.iter().find(|a| a.name == name).map(|a| a.i)
 }
 
+/// A node's data input (input 0), or an error naming the node.
+fn data_input(node: &pb::NodeProto) -> Result<&str, String> {
+    node.input.first().filter(|n| !n.is_empty()).map(String::as_str).ok_or_else(|| format!("{} `{}` has no input", node.op_type, Rewriter::node_label(node)))
+}
+
+/// A node's output 0, or an error naming the node.
+fn first_output(node: &pb::NodeProto) -> Result<&str, String> {
+    node.output.first().filter(|n| !n.is_empty()).map(String::as_str).ok_or_else(|| format!("{} `{}` has no output", node.op_type, Rewriter::node_label(node)))
+}
+
 /// A Q/DQ node's scale(s) and zero point(s), zero points shifted onto int8 codes.
 struct Params {
     scales: Vec<f32>,
@@ -154,6 +172,19 @@ impl Rewriter {
             name = next;
         }
         name
+    }
+
+    /// Records that tensor `output` of the Q/DQ node `label` passes `input` through, refusing what
+    /// would make [`Rewriter::resolve`] loop: a tensor written twice, or a cycle of Q/DQ nodes.
+    fn alias_to(&mut self, output: String, input: String, label: &str) -> Result<(), String> {
+        if self.alias.contains_key(&output) {
+            return Err(format!("`{label}`: tensor `{output}` is produced by more than one QuantizeLinear / DequantizeLinear"));
+        }
+        if self.resolve(&input) == output {
+            return Err(format!("`{label}`: tensor `{output}` is computed from itself (a cycle of QuantizeLinear / DequantizeLinear nodes)"));
+        }
+        self.alias.insert(output, input);
+        Ok(())
     }
 
     fn node_label(node: &pb::NodeProto) -> String {
@@ -220,31 +251,34 @@ pub fn split(proto: &pb::ModelProto) -> Result<(pb::ModelProto, FileQuantization
     let mut kept_nodes = Vec::new();
     for node in &graph.node {
         let label = Rewriter::node_label(node);
-        match node.op_type.as_str() {
-            "DequantizeLinear" if node.input.first().is_some_and(|x| rewriter.constants.contains_key(x)) => {
-                let values = rewriter.constants[&node.input[0]].clone();
+        let of_constant = node.input.first().is_some_and(|x| rewriter.constants.contains_key(x));
+        match (node.op_type.as_str(), of_constant) {
+            ("DequantizeLinear", true) => {
+                let values = rewriter.constants.get(data_input(node)?).cloned().ok_or_else(|| format!("DequantizeLinear `{label}`: its input is not a constant"))?;
+                let output = first_output(node)?;
                 let params = rewriter.params(node, false)?;
                 let rank = values.dims.len() as i64;
                 let axis = attribute_int(node, "axis").unwrap_or(1);
                 let axis = if axis < 0 { axis + rank } else { axis };
                 let floats = dequantize(&values, &params, axis).map_err(|e| format!("DequantizeLinear `{label}`: {e}"))?;
-                new_initializers.push(float_initializer(&node.output[0], &values.dims, floats));
-                dequantized.insert(node.output[0].clone(), (values, params, axis));
+                new_initializers.push(float_initializer(output, &values.dims, floats));
+                dequantized.insert(output.to_string(), (values, params, axis));
             }
-            "QuantizeLinear" => {
+            ("QuantizeLinear", _) => {
                 let params = rewriter.params(node, true)?;
-                let (input, output) = (node.input[0].clone(), node.output[0].clone());
+                let (input, output) = (data_input(node)?.to_string(), first_output(node)?.to_string());
                 let quant = per_tensor(&params, &format!("QuantizeLinear `{label}`"))?;
                 activation_q.insert(input.clone(), quant);
-                rewriter.alias.insert(output, input);
+                rewriter.alias_to(output, input, &label)?;
             }
-            "DequantizeLinear" => {
+            ("DequantizeLinear", false) => {
                 let params = rewriter.params(node, true)?;
                 let quant = per_tensor(&params, &format!("DequantizeLinear `{label}`"))?;
-                activation_dq.push((node.input[0].clone(), quant, label));
-                rewriter.alias.insert(node.output[0].clone(), node.input[0].clone());
+                let (input, output) = (data_input(node)?.to_string(), first_output(node)?.to_string());
+                rewriter.alias_to(output, input.clone(), &label)?;
+                activation_dq.push((input, quant, label));
             }
-            "Constant" => {}
+            ("Constant", _) => {}
             _ => kept_nodes.push(node.clone()),
         }
     }
@@ -270,10 +304,14 @@ pub fn split(proto: &pb::ModelProto) -> Result<(pb::ModelProto, FileQuantization
 
     // Where an int8 value came from: back through layout ops to a QuantizeLinear's input or the
     // graph input.
+    // Bounded by the node count, so a (malformed) cycle of layout ops cannot hang us.
     let origin = |tensor: &str| -> String {
         let mut tensor = tensor.to_string();
-        while let Some(node) = producer.get(tensor.as_str()).filter(|n| LAYOUT_OPS.contains(&n.op_type.as_str())) {
-            tensor = node.input[0].clone();
+        for _ in 0..kept_nodes.len() {
+            match producer.get(tensor.as_str()).filter(|n| LAYOUT_OPS.contains(&n.op_type.as_str())).and_then(|n| n.input.first()) {
+                Some(input) => tensor = input.clone(),
+                None => break,
+            }
         }
         tensor
     };
@@ -317,7 +355,12 @@ pub fn split(proto: &pb::ModelProto) -> Result<(pb::ModelProto, FileQuantization
             "Gemm" if attribute_int(node, "transB").unwrap_or(0) != 0 => 0,
             _ => weights.dims.len() as i64 - 1,
         };
-        let out_channels = weights.dims[channel_axis as usize] as usize;
+        let out_channels = usize::try_from(channel_axis)
+            .ok()
+            .and_then(|axis| weights.dims.get(axis))
+            .and_then(|&d| usize::try_from(d).ok())
+            .ok_or_else(|| format!("{} `{label}`: weights `{weight_name}` of shape {:?} have no output-channel axis {channel_axis}", node.op_type, weights.dims))?;
+        let output_name = first_output(node)?;
         let weight_scales = match weight_params.scales.as_slice() {
             [single] => vec![*single; out_channels],
             scales if scales.len() == out_channels && *axis == channel_axis => scales.to_vec(),
@@ -331,9 +374,9 @@ pub fn split(proto: &pb::ModelProto) -> Result<(pb::ModelProto, FileQuantization
         };
         let bias_name = match node.op_type.as_str() {
             "MatMul" => {
-                let users = consumers(&node.output[0]);
+                let users = consumers(output_name);
                 match users.as_slice() {
-                    [add] if add.op_type == "Add" => add.input.iter().find(|i| **i != node.output[0]).cloned(),
+                    [add] if add.op_type == "Add" => add.input.iter().find(|i| *i != output_name).cloned(),
                     _ => None,
                 }
             }
@@ -348,27 +391,34 @@ pub fn split(proto: &pb::ModelProto) -> Result<(pb::ModelProto, FileQuantization
                 if values.data_type != DataType::Int32 as i32 || params.zero_points.iter().any(|&z| z != 0) {
                     return Err(format!("{} `{label}`: bias `{name}` must be int32 with zero point 0", node.op_type));
                 }
-                let scales = if params.scales.len() == 1 { vec![params.scales[0]; out_channels] } else { params.scales.clone() };
+                let scales = match params.scales.as_slice() {
+                    [single] => vec![*single; out_channels],
+                    scales => scales.to_vec(),
+                };
                 if values.ints.len() != out_channels || scales.len() != out_channels {
                     return Err(format!("{} `{label}`: bias `{name}` has {} values for {out_channels} output channels", node.op_type, values.ints.len()));
                 }
                 Some((values.ints.iter().map(|&v| v as i32).collect(), scales))
             }
         };
-        let data = origin(&node.input[0]);
+        let data = origin(data_input(node)?);
         let input = *tensor_quant.get(&data).ok_or_else(|| format!("{} `{label}`: its input `{data}` is not quantized", node.op_type))?;
         // Forward through the fused bias Add and ReLU to the tensor the file quantizes.
-        let mut tensor = node.output[0].clone();
-        let output = loop {
+        // At most a bias Add and a ReLU follow (a bound keeps a malformed cycle from hanging us).
+        let mut tensor = output_name.to_string();
+        let mut output = None;
+        for _ in 0..=kept_nodes.len() {
             if let Some(q) = activation_q.get(&tensor) {
-                break *q;
+                output = Some(*q);
+                break;
             }
             let users = consumers(&tensor);
             match users.as_slice() {
-                [next] if matches!(next.op_type.as_str(), "Add" | "Relu") => tensor = next.output[0].clone(),
-                _ => return Err(format!("{} `{label}`: its output `{tensor}` is not quantized (no QuantizeLinear after its bias and ReLU)", node.op_type)),
+                [next] if matches!(next.op_type.as_str(), "Add" | "Relu") => tensor = first_output(next)?.to_string(),
+                _ => break,
             }
-        };
+        }
+        let output = output.ok_or_else(|| format!("{} `{label}`: its output `{tensor}` is not quantized (no QuantizeLinear after its bias and ReLU)", node.op_type))?;
         layers.push(LayerQuant { node: label, weight_scales, weight_count: weights.ints.len(), bias, input, output });
     }
     if layers.is_empty() {
@@ -419,22 +469,26 @@ fn set_float(value: &mut pb::ValueInfoProto) {
 
 /// `scale[c] * (q - zero_point[c])` along `axis` (one scale: per tensor).
 fn dequantize(values: &Constant, params: &Params, axis: i64) -> Result<Vec<f32>, String> {
-    if params.scales.len() == 1 {
-        let (s, z) = (params.scales[0], params.zero_points[0] as f64);
-        return Ok(values.ints.iter().map(|&q| (s as f64 * (q as f64 - z)) as f32).collect());
+    if values.data_type == DataType::Float as i32 {
+        return Err("it dequantizes a float32 initializer (QuantizeLinear's output types are int8, uint8 and int32)".into());
     }
-    let dims: Vec<usize> = values.dims.iter().map(|&d| d as usize).collect();
+    if let ([s], [z]) = (params.scales.as_slice(), params.zero_points.as_slice()) {
+        return Ok(values.ints.iter().map(|&q| (*s as f64 * (q as f64 - *z as f64)) as f32).collect());
+    }
+    // `decode` checked that the dims are non-negative and their product fits.
+    let dims: Vec<usize> = values.dims.iter().map(|&d| usize::try_from(d).unwrap_or(0)).collect();
     let axis = usize::try_from(axis).ok().filter(|a| *a < dims.len()).ok_or_else(|| format!("axis {axis} is outside a rank-{} tensor", dims.len()))?;
-    if dims[axis] != params.scales.len() {
-        return Err(format!("{} scales for {} entries along axis {axis}", params.scales.len(), dims[axis]));
+    let along = dims[axis];
+    if along != params.scales.len() || params.zero_points.len() != along {
+        return Err(format!("{} scales for {along} entries along axis {axis}", params.scales.len()));
     }
-    let inner: usize = dims[axis + 1..].iter().product();
+    let inner: usize = dims[axis + 1..].iter().product::<usize>().max(1);
     Ok(values
         .ints
         .iter()
         .enumerate()
         .map(|(i, &q)| {
-            let c = (i / inner) % dims[axis];
+            let c = (i / inner) % along;
             (params.scales[c] as f64 * (q as f64 - params.zero_points[c] as f64)) as f32
         })
         .collect())
