@@ -670,7 +670,9 @@ def tf2onnx_qdq(tflite_path, onnx_path):
     return proto, ops
 
 
-def run_qdq(onnx_path, xq, optimized):
+def run_qdq(onnx_path, x, optimized, input_type="tensor(int8)"):
+    """onnxruntime on a QDQ export, one thread, one scan at a time; `input_type` is the input the
+    conversion must have: tensor(int8) for an int8-I/O model, tensor(float) for a float-I/O one."""
     import onnxruntime as ort
     opts = ort.SessionOptions()
     opts.intra_op_num_threads = 1
@@ -678,9 +680,9 @@ def run_qdq(onnx_path, xq, optimized):
         opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL
     sess = ort.InferenceSession(onnx_path, opts, providers=["CPUExecutionProvider"])
     i = sess.get_inputs()[0]
-    if i.type != "tensor(int8)":
-        raise ReferenceError(f"{onnx_path}: input {i.name} is {i.type}, want tensor(int8) (an int8-io conversion)")
-    return np.concatenate([sess.run(None, {i.name: xq[k:k + 1]})[0].reshape(1, -1) for k in range(len(xq))])
+    if i.type != input_type:
+        raise ReferenceError(f"{onnx_path}: input {i.name} is {i.type}, want {input_type}")
+    return np.concatenate([sess.run(None, {i.name: x[k:k + 1]})[0].reshape(1, -1) for k in range(len(x))])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -1101,19 +1103,6 @@ def read_floatio_bin(path):
     return head, sections
 
 
-def run_qdq_float(onnx_path, x, optimized=True):
-    import onnxruntime as ort
-    opts = ort.SessionOptions()
-    opts.intra_op_num_threads = 1
-    if not optimized:
-        opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL
-    sess = ort.InferenceSession(onnx_path, opts, providers=["CPUExecutionProvider"])
-    i = sess.get_inputs()[0]
-    if i.type != "tensor(float)":
-        raise ReferenceError(f"{onnx_path}: input {i.name} is {i.type}, want tensor(float) (a float-I/O conversion)")
-    return np.concatenate([sess.run(None, {i.name: x[k:k + 1]})[0].reshape(1, -1) for k in range(len(x))])
-
-
 def floatio(scans, out_dir, log, name=FLOATIO_MODEL):
     """Converts `name` with float input and output (everything else as the int8 conversion), writes the
     .tflite, its tf2onnx QDQ export and the LiteRT BUILTIN_REF rows, and measures how QUANTIZE and
@@ -1211,7 +1200,7 @@ def floatio(scans, out_dir, log, name=FLOATIO_MODEL):
         qdq_reproducible = sha256(again_path) == sha256(qdq_path)
     qdq = {}
     for label, optimized in (("ort_optimized", True), ("ort_no_optimization", False)):
-        got = run_qdq_float(qdq_path, x, optimized)
+        got = run_qdq(qdq_path, x, optimized, input_type="tensor(float)")
         qdq[label] = {"bit_identical_values": rows["out"].size - bits_differ(got, rows["out"]),
                       "values": int(rows["out"].size),
                       "max_abs_difference": float(np.max(np.abs(got.astype(np.float64) - rows["out"])))}
