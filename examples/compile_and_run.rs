@@ -14,7 +14,8 @@ use std::error::Error;
 use std::path::{Path, PathBuf};
 
 use tinylidar_compile::quantize::{self, reference};
-use tinylidar_compile::{check, codegen, emit, import};
+use tinylidar_compile::plan::Plan;
+use tinylidar_compile::{check, codegen, emit, import, Quantization};
 use tinylidar_runtime::{CommandConfig, CommandMapper, LinearMap};
 
 fn main() -> Result<(), Box<dyn Error>> {
@@ -29,12 +30,14 @@ fn main() -> Result<(), Box<dyn Error>> {
     let inputs = check::model_inputs(&scans, &graph.metadata)?;
 
     // Calibrate and quantize to int8, then generate and write the module.
-    let options = codegen::Options::default();
+    let name = format!("{}_int8", emit::module_name(&model));
     let label = format!("scans of {}", recording.display());
-    let int8 = tinylidar_compile::compile_int8(&graph, &inputs, quantize::Choice::Best, &label, &options, &mut |_, _| {})?;
-    let out = Path::new("target").join(format!("{}_int8.rs", emit::module_name(&model)));
+    let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: &label, progress: &mut |_, _| {} };
+    let int8 = tinylidar_compile::compile(graph.clone(), calibrate, &codegen::Options::named(&name))?;
+    let Plan::Int8(plan) = &int8.plan else { return Err("an int8 compilation planned fp32".into()) };
+    let out = Path::new("target").join(format!("{name}.rs"));
     emit::write_module(&int8.module, &out)?;
-    println!("wrote {} ({} B arena)", out.display(), int8.plan.arena_bytes);
+    println!("wrote {} and its weights file ({} B arena)", out.display(), plan.arena_bytes);
 
     // Run it: int8 in, int8 out, dequantized, then the model's declared output maps.
     let meta = &graph.metadata;
@@ -42,7 +45,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         LinearMap::new(meta.steering.offset.value as f32, meta.steering.scale.value as f32),
         LinearMap::new(meta.speed.offset.value as f32, meta.speed.scale.value as f32),
     ))?;
-    let q = &int8.plan.graph;
+    let q = &plan.graph;
     let first_s = scans.scans.first().map_or(0.0, |s| s.stamp.as_secs_f64());
     println!("scan time_s steering_rad speed_mps");
     for (index, (scan, input)) in scans.scans.iter().zip(&inputs).enumerate() {

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use tinylidar::models::{tiny_cnn_int8, tinylidarnet_s_int8};
-use tinylidar_compile::{check, codegen, emit, import, quantize};
+use tinylidar_compile::{check, codegen, emit, import, quantize, Quantization};
 use tinylidar_runtime::{CommandConfig, CommandMapper, LinearMap};
 
 const RECORDING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/data/recorded_scans.mcap");
@@ -128,11 +128,11 @@ fn host_template_and_emitted_host_crate_print_the_workspace_modules_commands() {
     // Emission: TinyLidarNet S compiled to int8 as the CLI compiles it without --scans (and as the
     // workspace's build does), written as a host crate into a fresh folder.
     let model = root().join("models/tinylidarnet_s.onnx");
-    let compiled = tinylidar_compile::compile_path(&model, &codegen::Options::default()).expect("compiles");
+    let graph = tinylidar_compile::import::import_path(&model).expect("imports");
     let recording = tinylidar_scans::open(RECORDING).and_then(|bag| bag.read_scans(None, |_, _| {})).expect("bundled recording");
-    let inputs = check::model_inputs(&recording, &compiled.plan.graph.metadata).expect("preprocess");
-    let int8 = tinylidar_compile::compile_int8(&compiled.plan.graph, &inputs, quantize::Choice::Best, "bundled recorded scans", &codegen::Options::default(), &mut |_, _| {})
-        .expect("int8");
+    let inputs = check::model_inputs(&recording, &graph.metadata).expect("preprocess");
+    let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
+    let int8 = tinylidar_compile::compile(graph, calibrate, &codegen::Options::named("model")).expect("int8");
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emitted-host-tinylidarnet_s");
     // Emitting twice into the same folder is allowed (it is an emitted crate by then).
     let _ = std::fs::remove_dir_all(&dir);

@@ -223,11 +223,11 @@ fn write_output(args: &CompileArgs, model: &Path, module: &codegen::Module) -> R
         let out = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(model))));
         emit::write_module(module, &out)?;
         println!(
-            "wrote {} ({} KiB) and {} ({} KiB)",
+            "wrote {} ({}) and {} ({})",
             out.display(),
-            module.text.len() / 1024,
+            size(module.text.len()),
             emit::weights_path(module, &out).display(),
-            module.weights.len() / 1024
+            size(module.weights.len())
         );
         return Ok(());
     };
@@ -242,6 +242,16 @@ fn write_output(args: &CompileArgs, model: &Path, module: &codegen::Module) -> R
         emitted.manifest.display()
     );
     Ok(())
+}
+
+/// `812 B`, `46 KiB`, `4.2 MiB`.
+fn size(bytes: usize) -> String {
+    const KIB: usize = 1024;
+    match bytes {
+        b if b < KIB => format!("{b} B"),
+        b if b < KIB * KIB => format!("{} KiB", b.div_ceil(KIB)),
+        b => format!("{:.1} MiB", b as f64 / (KIB * KIB) as f64),
+    }
 }
 
 /// The scans to check and calibrate on: `--scans`, or the bundled recording; and where they came from.

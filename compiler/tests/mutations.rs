@@ -17,7 +17,8 @@ use std::sync::Mutex;
 
 use prost::Message;
 use tinylidar_compile::quantize::from_file::Runtime;
-use tinylidar_compile::{codegen, import, ir, quantize};
+use tinylidar_compile::plan::Plan;
+use tinylidar_compile::{codegen, compile, import, ir, quantize, Quantization};
 use tract_onnx::pb;
 use tract_onnx::pb::tensor_proto::DataType;
 
@@ -271,21 +272,23 @@ fn run(mutant: &Mutant) -> Result<(), String> {
     match &imported.quantization {
         Some(file) => {
             for runtime in [Runtime::LiteRtReference, Runtime::TfliteMicro] {
-                let compiled = tinylidar_compile::compile_prequantized(&graph, file, runtime, &options).map_err(|e| e.to_string())?;
-                run_int8(&compiled.plan.graph, &inputs);
+                let compiled = compile(graph.clone(), Quantization::FromFile { file, runtime }, &options).map_err(|e| e.to_string())?;
+                run_int8(&compiled.plan, &inputs);
             }
         }
         None => {
-            let compiled = tinylidar_compile::compile_graph(graph, &options).map_err(|e| e.to_string())?;
-            let int8 = tinylidar_compile::compile_int8(&compiled.plan.graph, &inputs, quantize::Choice::Best, "mutation test", &options, &mut |_, _| {})
-                .map_err(|e| e.to_string())?;
-            run_int8(&int8.plan.graph, &inputs);
+            compile(graph.clone(), Quantization::Float, &options).map_err(|e| e.to_string())?;
+            let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "mutation test", progress: &mut |_, _| {} };
+            let compiled = compile(graph, calibrate, &options).map_err(|e| e.to_string())?;
+            run_int8(&compiled.plan, &inputs);
         }
     }
     Ok(())
 }
 
-fn run_int8(q: &quantize::QGraph, inputs: &[Vec<f32>]) {
+fn run_int8(plan: &Plan, inputs: &[Vec<f32>]) {
+    let Plan::Int8(plan) = plan else { panic!("an int8 compilation planned fp32") };
+    let q = &plan.graph;
     for scan in inputs {
         let raw = quantize::reference::run_quantized(q, &quantize::reference::quantize_input(q, scan));
         q.finish(&raw);

@@ -1,10 +1,11 @@
 //! tiny_cnn.onnx compiled to int8 by tinylidar-compile 0.1.0: do not edit by hand.
 //!
 //! - Source model: `tiny_cnn.onnx`, sha256 `85646d06bb9668a37a911880de0b1f25aea845b0b7a0e5f830c4a727fe75ba47`
-//! - Input `scan`: 16 values, quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`: 2 values
+//! - Input: 16 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 80; multiply-accumulates per inference: 171
-//! - RAM: 37 B arena (the caller's [`Scratch`]) + a 3 B row buffer on the stack; input 64 B (f32) or 16 B (int8)
-//! - Flash: 201 B of weights (int8), biases (int32) and requantization multipliers and shifts (int32) in `static` arrays, plus code
+//! - RAM: 37 B of scratch (the caller's [`Scratch`]) + 64 B input + 8 B output (f32), + a 3 B row buffer on the stack
+//! - Flash: 201 B of constants plus code; the weight matrices (69 B) are in `model.weights.bin` (sha256 `2de4aebb1b0023852cac2d30387c54e19f195332098aa38ed5adcc5e75ebc742`), next to this file
+//! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 4.390946e-3, zero point 60, then tanh in f32
 //!
 //! Scheme: TensorFlow Lite int8. Weights symmetric per output channel in [-127, 127]; activations
@@ -15,17 +16,17 @@
 //! (`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the
 //! division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.
 //!
-//! Layers (offsets into the arena):
+//! Layers:
 //!
-//! | layer | op | output scale | zero point | reads | writes | in place |
-//! |---|---|---|---|---|---|---|
-//! | conv1 | Conv1d 16x1 -> 7x3, k3 s2 d1, relu | 2.9672973e-2 | -128 | 0..16 | 16..37 | no |
-//! | conv2 | Conv1d 7x3 -> 5x2, k2 s1 d2, relu | 1.9800184e-2 | -128 | 16..37 | 0..10 | no |
-//! | dense1 | Dense 10 -> 4, relu | 8.570717e-3 | -128 | 0..10 | 33..37 | no |
-//! | dense2 | Dense 4 -> 2, tanh | 4.390946e-3 | 60 | 33..37 | 0..2 | no |
+//! | layer | op | input | output | params | MACs | flash B | output scale | zero point | reads | writes | in place |
+//! |---|---|---|---|---|---|---|---|---|---|---|---|
+//! | conv1 | Conv1d k3 s2 relu | 16x1 | 7x3 | 12 | 63 | 45 | 2.9672973e-2 | -128 | 0..16 | 16..37 | no |
+//! | conv2 | Conv1d k2 s1 d2 relu | 7x3 | 5x2 | 14 | 60 | 36 | 1.9800184e-2 | -128 | 16..37 | 0..10 | no |
+//! | dense1 | Dense relu | 10 | 4 | 44 | 40 | 88 | 8.570717e-3 | -128 | 0..10 | 33..37 | no |
+//! | dense2 | Dense tanh | 4 | 2 | 10 | 8 | 32 | 4.390946e-3 | 60 | 33..37 | 0..2 | no |
 //!
-//! Uses `core` only: no heap, no std, no unsafe; integer-only between the input quantization and the
-//! output dequantization.
+//! Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]
+//! the caller owns (a `static` cell on an MCU keeps it off a small stack).
 #![forbid(unsafe_code)]
 #![allow(
     clippy::excessive_precision,
@@ -42,16 +43,16 @@ pub const INPUT_LEN: usize = 16;
 pub const INPUT_CHANNELS: usize = 1;
 /// Values [`predict`] returns.
 pub const OUTPUT_LEN: usize = 2;
-/// Trainable parameters of the float model.
+/// Trainable parameters of the (float) model.
 pub const PARAMS: usize = 80;
 /// Multiply-accumulates per inference.
 pub const MACS: usize = 171;
-/// Bytes of int8 weights, int32 biases, multipliers and shifts in flash.
+/// Bytes of weights, biases and requantization constants in flash.
 pub const WEIGHT_BYTES: usize = 201;
-/// Bytes of the activation arena, the only RAM the model needs besides its input and output.
-pub const ARENA_BYTES: usize = 37;
-/// Bytes of [`Scratch`] (the arena).
+/// Bytes of [`Scratch`], the only RAM the model needs besides its input and output.
 pub const SCRATCH_BYTES: usize = core::mem::size_of::<Scratch>();
+/// Bytes of the activation arena ([`Scratch`]).
+pub const ARENA_BYTES: usize = 37;
 /// The input quantization: `q = round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT`.
 pub const INPUT_QUANT_SCALE: f32 = 0.039215688;
 pub const INPUT_ZERO_POINT: i32 = -128;
@@ -71,262 +72,26 @@ pub const Q15_ONE: i32 = 32767;
 /// tanh of every int8 output code in Q15 (`TANH_Q15[q + 128] = round(32767 tanh(dequantized q))`):
 /// the FPU-free output stage.
 static TANH_Q15: [i16; 256] = [
-    -22218,
-    -22140,
-    -22061,
-    -21982,
-    -21903,
-    -21823,
-    -21743,
-    -21662,
-    -21581,
-    -21499,
-    -21417,
-    -21334,
-    -21251,
-    -21168,
-    -21084,
-    -20999,
-    -20914,
-    -20829,
-    -20743,
-    -20656,
-    -20569,
-    -20482,
-    -20394,
-    -20305,
-    -20217,
-    -20127,
-    -20037,
-    -19947,
-    -19856,
-    -19765,
-    -19673,
-    -19581,
-    -19488,
-    -19395,
-    -19301,
-    -19207,
-    -19112,
-    -19017,
-    -18922,
-    -18825,
-    -18729,
-    -18632,
-    -18534,
-    -18436,
-    -18337,
-    -18238,
-    -18139,
-    -18039,
-    -17938,
-    -17837,
-    -17736,
-    -17634,
-    -17531,
-    -17428,
-    -17325,
-    -17221,
-    -17117,
-    -17012,
-    -16907,
-    -16801,
-    -16694,
-    -16588,
-    -16480,
-    -16373,
-    -16265,
-    -16156,
-    -16047,
-    -15937,
-    -15827,
-    -15717,
-    -15606,
-    -15494,
-    -15382,
-    -15270,
-    -15157,
-    -15043,
-    -14930,
-    -14815,
-    -14701,
-    -14586,
-    -14470,
-    -14354,
-    -14238,
-    -14121,
-    -14003,
-    -13885,
-    -13767,
-    -13648,
-    -13529,
-    -13410,
-    -13290,
-    -13169,
-    -13048,
-    -12927,
-    -12805,
-    -12683,
-    -12561,
-    -12438,
-    -12315,
-    -12191,
-    -12067,
-    -11942,
-    -11817,
-    -11692,
-    -11566,
-    -11440,
-    -11313,
-    -11186,
-    -11059,
-    -10931,
-    -10803,
-    -10675,
-    -10546,
-    -10417,
-    -10287,
-    -10158,
-    -10027,
-    -9897,
-    -9766,
-    -9635,
-    -9503,
-    -9371,
-    -9239,
-    -9106,
-    -8973,
-    -8840,
-    -8706,
-    -8573,
-    -8438,
-    -8304,
-    -8169,
-    -8034,
-    -7899,
-    -7763,
-    -7627,
-    -7491,
-    -7354,
-    -7218,
-    -7081,
-    -6943,
-    -6806,
-    -6668,
-    -6530,
-    -6392,
-    -6253,
-    -6114,
-    -5975,
-    -5836,
-    -5697,
-    -5557,
-    -5417,
-    -5277,
-    -5137,
-    -4996,
-    -4856,
-    -4715,
-    -4574,
-    -4433,
-    -4292,
-    -4150,
-    -4008,
-    -3867,
-    -3725,
-    -3583,
-    -3440,
-    -3298,
-    -3156,
-    -3013,
-    -2870,
-    -2727,
-    -2584,
-    -2441,
-    -2298,
-    -2155,
-    -2012,
-    -1868,
-    -1725,
-    -1581,
-    -1438,
-    -1294,
-    -1151,
-    -1007,
-    -863,
-    -719,
-    -575,
-    -432,
-    -288,
-    -144,
-    0,
-    144,
-    288,
-    432,
-    575,
-    719,
-    863,
-    1007,
-    1151,
-    1294,
-    1438,
-    1581,
-    1725,
-    1868,
-    2012,
-    2155,
-    2298,
-    2441,
-    2584,
-    2727,
-    2870,
-    3013,
-    3156,
-    3298,
-    3440,
-    3583,
-    3725,
-    3867,
-    4008,
-    4150,
-    4292,
-    4433,
-    4574,
-    4715,
-    4856,
-    4996,
-    5137,
-    5277,
-    5417,
-    5557,
-    5697,
-    5836,
-    5975,
-    6114,
-    6253,
-    6392,
-    6530,
-    6668,
-    6806,
-    6943,
-    7081,
-    7218,
-    7354,
-    7491,
-    7627,
-    7763,
-    7899,
-    8034,
-    8169,
-    8304,
-    8438,
-    8573,
-    8706,
-    8840,
-    8973,
-    9106,
-    9239,
-    9371,
+    -22218, -22140, -22061, -21982, -21903, -21823, -21743, -21662, -21581, -21499, -21417, -21334,
+    -21251, -21168, -21084, -20999, -20914, -20829, -20743, -20656, -20569, -20482, -20394, -20305,
+    -20217, -20127, -20037, -19947, -19856, -19765, -19673, -19581, -19488, -19395, -19301, -19207,
+    -19112, -19017, -18922, -18825, -18729, -18632, -18534, -18436, -18337, -18238, -18139, -18039,
+    -17938, -17837, -17736, -17634, -17531, -17428, -17325, -17221, -17117, -17012, -16907, -16801,
+    -16694, -16588, -16480, -16373, -16265, -16156, -16047, -15937, -15827, -15717, -15606, -15494,
+    -15382, -15270, -15157, -15043, -14930, -14815, -14701, -14586, -14470, -14354, -14238, -14121,
+    -14003, -13885, -13767, -13648, -13529, -13410, -13290, -13169, -13048, -12927, -12805, -12683,
+    -12561, -12438, -12315, -12191, -12067, -11942, -11817, -11692, -11566, -11440, -11313, -11186,
+    -11059, -10931, -10803, -10675, -10546, -10417, -10287, -10158, -10027, -9897, -9766, -9635,
+    -9503, -9371, -9239, -9106, -8973, -8840, -8706, -8573, -8438, -8304, -8169, -8034, -7899,
+    -7763, -7627, -7491, -7354, -7218, -7081, -6943, -6806, -6668, -6530, -6392, -6253, -6114,
+    -5975, -5836, -5697, -5557, -5417, -5277, -5137, -4996, -4856, -4715, -4574, -4433, -4292,
+    -4150, -4008, -3867, -3725, -3583, -3440, -3298, -3156, -3013, -2870, -2727, -2584, -2441,
+    -2298, -2155, -2012, -1868, -1725, -1581, -1438, -1294, -1151, -1007, -863, -719, -575, -432,
+    -288, -144, 0, 144, 288, 432, 575, 719, 863, 1007, 1151, 1294, 1438, 1581, 1725, 1868, 2012,
+    2155, 2298, 2441, 2584, 2727, 2870, 3013, 3156, 3298, 3440, 3583, 3725, 3867, 4008, 4150, 4292,
+    4433, 4574, 4715, 4856, 4996, 5137, 5277, 5417, 5557, 5697, 5836, 5975, 6114, 6253, 6392, 6530,
+    6668, 6806, 6943, 7081, 7218, 7354, 7491, 7627, 7763, 7899, 8034, 8169, 8304, 8438, 8573, 8706,
+    8840, 8973, 9106, 9239, 9371,
 ];
 /// Beams of the scan the model takes. Default: the model carries no `tinylidar.scan.beams`.
 pub const SCAN_BEAMS: usize = 16;
@@ -348,6 +113,19 @@ pub const STEERING_SCALE_RAD: f32 = 1.0;
 pub const SPEED_OFFSET_MPS: f32 = 0.0;
 /// See [`SPEED_OFFSET_MPS`]. Default: the model carries no `tinylidar.output.speed.scale`.
 pub const SPEED_SCALE_MPS: f32 = 1.0;
+/// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
+pub const WEIGHTS_FILE: &str = "model.weights.bin";
+/// sha256 of [`WEIGHTS_FILE`]'s bytes.
+pub const WEIGHTS_SHA256: &str = "2de4aebb1b0023852cac2d30387c54e19f195332098aa38ed5adcc5e75ebc742";
+/// Bytes of [`WEIGHTS_FILE`].
+pub const WEIGHTS_LEN: usize = 69;
+/// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
+/// flash. A file of another length does not compile.
+static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!("model.weights.bin");
+/// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
+const fn weights(at: usize, len: usize) -> &'static [u8] {
+    WEIGHTS.split_at(at).1.split_at(len).0
+}
 /// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
 /// fixed at compile time (see the layer table above).
 pub struct Scratch {
@@ -434,12 +212,13 @@ const CONV1_READ_AT: usize = 0;
 const CONV1_WRITE_AT: usize = 16;
 const CONV1_OUT_CHANNELS: usize = 3;
 const CONV1_ROW_LEN: usize = 3;
-/// Weights `[out_channel][row]`, int8, symmetric per output channel.
-static CONV1_WEIGHT: [[i8; CONV1_ROW_LEN]; CONV1_OUT_CHANNELS] = [
-    [127, -32, 113],
-    [-79, -60, -127],
-    [-71, -50, 127],
-];
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV1_WEIGHT_AT: usize = 0;
+static CONV1_WEIGHT: &[u8] = weights(
+    CONV1_WEIGHT_AT,
+    CONV1_OUT_CHANNELS * CONV1_ROW_LEN,
+);
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
 static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [25008, -34576, 1581];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
@@ -466,7 +245,8 @@ fn conv1(arena: &mut [i8; ARENA_BYTES]) {
         let mut row = [0i8; CONV1_OUT_CHANNELS];
         let window = &arena[start..start + CONV1_KERNEL * CONV1_IN_CHANNELS];
         for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV1_BIAS[c] + dot_i8(window, &CONV1_WEIGHT[c]);
+            let acc = CONV1_BIAS[c]
+                + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
             *y = requantize(
                 acc,
                 CONV1_MULTIPLIER[c],
@@ -490,11 +270,13 @@ const CONV2_READ_AT: usize = 16;
 const CONV2_WRITE_AT: usize = 0;
 const CONV2_OUT_CHANNELS: usize = 2;
 const CONV2_ROW_LEN: usize = 6;
-/// Weights `[out_channel][row]`, int8, symmetric per output channel.
-static CONV2_WEIGHT: [[i8; CONV2_ROW_LEN]; CONV2_OUT_CHANNELS] = [
-    [127, 61, 82, 127, 56, -97],
-    [-95, -127, 49, 107, 53, 32],
-];
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV2_WEIGHT_AT: usize = 9;
+static CONV2_WEIGHT: &[u8] = weights(
+    CONV2_WEIGHT_AT,
+    CONV2_OUT_CHANNELS * CONV2_ROW_LEN,
+);
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
 static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [40390, 7103];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
@@ -519,7 +301,7 @@ fn conv2(arena: &mut [i8; ARENA_BYTES]) {
         let mut row = [0i8; CONV2_OUT_CHANNELS];
         for (c, y) in row.iter_mut().enumerate() {
             let mut acc = CONV2_BIAS[c];
-            for (tap, taps) in CONV2_WEIGHT[c]
+            for (tap, taps) in CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]
                 .chunks_exact(CONV2_IN_CHANNELS)
                 .enumerate()
             {
@@ -544,13 +326,13 @@ const DENSE1_READ_AT: usize = 0;
 const DENSE1_WRITE_AT: usize = 33;
 const DENSE1_OUT_CHANNELS: usize = 4;
 const DENSE1_ROW_LEN: usize = 10;
-/// Weights `[out_channel][row]`, int8, symmetric per output channel.
-static DENSE1_WEIGHT: [[i8; DENSE1_ROW_LEN]; DENSE1_OUT_CHANNELS] = [
-    [-16, -19, 8, 60, -127, 108, -64, -89, 92, 126],
-    [-85, -58, 117, 98, -110, 127, -8, 91, 88, -14],
-    [-37, 66, -5, -15, -116, -55, -78, 127, 10, 71],
-    [-7, 62, -11, 83, 66, 103, 95, -127, -55, 3],
-];
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE1_WEIGHT_AT: usize = 21;
+static DENSE1_WEIGHT: &[u8] = weights(
+    DENSE1_WEIGHT_AT,
+    DENSE1_OUT_CHANNELS * DENSE1_ROW_LEN,
+);
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
 static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [11621, 28539, -4696, 27516];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
@@ -577,7 +359,7 @@ fn dense1(arena: &mut [i8; ARENA_BYTES]) {
         let acc = DENSE1_BIAS[c]
             + dot_i8(
                 &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
-                &DENSE1_WEIGHT[c],
+                &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
             );
         arena[DENSE1_WRITE_AT + c] = requantize(
             acc,
@@ -594,11 +376,13 @@ const DENSE2_READ_AT: usize = 33;
 const DENSE2_WRITE_AT: usize = 0;
 const DENSE2_OUT_CHANNELS: usize = 2;
 const DENSE2_ROW_LEN: usize = 4;
-/// Weights `[out_channel][row]`, int8, symmetric per output channel.
-static DENSE2_WEIGHT: [[i8; DENSE2_ROW_LEN]; DENSE2_OUT_CHANNELS] = [
-    [126, -127, -77, -63],
-    [-45, -127, -49, -86],
-];
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE2_WEIGHT_AT: usize = 61;
+static DENSE2_WEIGHT: &[u8] = weights(
+    DENSE2_WEIGHT_AT,
+    DENSE2_OUT_CHANNELS * DENSE2_ROW_LEN,
+);
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
 static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [-8157, -34724];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
@@ -623,7 +407,7 @@ fn dense2(arena: &mut [i8; ARENA_BYTES]) {
         let acc = DENSE2_BIAS[c]
             + dot_i8(
                 &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
-                &DENSE2_WEIGHT[c],
+                &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
             );
         arena[DENSE2_WRITE_AT + c] = requantize(
             acc,
@@ -639,10 +423,10 @@ fn dense2(arena: &mut [i8; ARENA_BYTES]) {
 /// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
 /// single i32 running sum of i32 products does not (integer sums are exact in any order).
 const DOT_I8_LANES: usize = 32;
-/// Integer dot product: i8 x i8 products summed in i32 (no overflow: |x w| <= 2^14 and rows
-/// are far shorter than 2^31 / 2^14).
+/// Integer dot product of int8 `x` with int8 weights `w` (stored as bytes): products summed in
+/// i32 (no overflow: |x w| <= 2^14 and rows are far shorter than 2^31 / 2^14).
 #[inline(always)]
-fn dot_i8(x: &[i8], w: &[i8]) -> i32 {
+fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
     let mut lanes = [0i32; DOT_I8_LANES];
     let x_chunks = x.chunks_exact(DOT_I8_LANES);
     let w_chunks = w.chunks_exact(DOT_I8_LANES);
@@ -650,11 +434,11 @@ fn dot_i8(x: &[i8], w: &[i8]) -> i32 {
         .remainder()
         .iter()
         .zip(w_chunks.remainder())
-        .map(|(&a, &b)| a as i32 * b as i32)
+        .map(|(&a, &b)| a as i32 * b as i8 as i32)
         .sum();
     for (xs, ws) in x_chunks.zip(w_chunks) {
         for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
-            *lane += (a as i16 * b as i16) as i32;
+            *lane += (a as i16 * b as i8 as i16) as i32;
         }
     }
     lanes.iter().sum::<i32>() + tail
@@ -729,9 +513,7 @@ const LN_2_HIGH: f32 = 0.693_145_75;
 const LN_2_LOW: f32 = 1.428_606_8e-6;
 /// Taylor coefficients 1/n! of exp on the reduced range |r| <= ln(2)/2.
 const EXP_TAYLOR: [f32; 7] = [
-    1.0,
-    1.0,
-    0.5,
+    1.0, 1.0, 0.5,
     1.0 / 6.0,
     1.0 / 24.0,
     1.0 / 120.0,

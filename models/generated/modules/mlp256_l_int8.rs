@@ -1,0 +1,612 @@
+//! mlp256_l.onnx compiled to int8 by tinylidar-compile 0.1.0: do not edit by hand.
+//!
+//! - Source model: `mlp256_l.onnx`, sha256 `7a1636df5df6d63d6c30069496b2934b14e25ebf723a99cf30d0858b1a91df55`
+//! - Input: 1081 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
+//! - Parameters: 343,298; multiply-accumulates per inference: 342,784
+//! - RAM: 1,337 B of scratch (the caller's [`Scratch`]) + 4324 B input + 8 B output (f32), + a 0 B row buffer on the stack
+//! - Flash: 348,952 B of constants plus code; the weight matrices (342,784 B) are in `mlp256_l_int8.weights.bin` (sha256 `a9375391d6629c7992bd46034a38b23f2e2e03ca160f5e71b0dc6f1102195689`), next to this file
+//! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
+//! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 9.215428e-3, zero point -76, then tanh in f32
+//!
+//! Scheme: TensorFlow Lite int8. Weights symmetric per output channel in [-127, 127]; activations
+//! asymmetric per tensor; int32 bias at scale s_in * s_w[c] with the input zero point folded in, so
+//! `acc = bias[c] + sum(x * w)` over raw int8 values. Requantization, gemmlowp's rounding:
+//! `y = clamp(zero_point + rounding_divide_by_pot(saturating_rounding_doubling_high_mul(acc << max(shift, 0),
+//! multiplier[c]), max(-shift, 0)))`, where the high multiply rounds to nearest with ties toward +infinity
+//! (`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the
+//! division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.
+//!
+//! Layers:
+//!
+//! | layer | op | input | output | params | MACs | flash B | output scale | zero point | reads | writes | in place |
+//! |---|---|---|---|---|---|---|---|---|---|---|---|
+//! | dense1 | Dense relu | 1081 | 256 | 276992 | 276736 | 279808 | 6.0574368e-2 | -128 | 0..1081 | 1081..1337 | no |
+//! | dense2 | Dense relu | 256 | 256 | 65792 | 65536 | 68608 | 3.8517598e-2 | -128 | 1081..1337 | 0..256 | no |
+//! | dense3 | Dense tanh | 256 | 2 | 514 | 512 | 536 | 9.215428e-3 | -76 | 0..256 | 1335..1337 | no |
+//!
+//! Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]
+//! the caller owns (a `static` cell on an MCU keeps it off a small stack).
+#![forbid(unsafe_code)]
+#![allow(
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::approx_constant
+)]
+/// File name of the ONNX model this module was compiled from.
+pub const SOURCE_MODEL: &str = "mlp256_l.onnx";
+/// sha256 of the ONNX model's bytes.
+pub const SOURCE_SHA256: &str = "7a1636df5df6d63d6c30069496b2934b14e25ebf723a99cf30d0858b1a91df55";
+/// Scan positions the model takes.
+pub const INPUT_LEN: usize = 1081;
+/// Values per scan position (1 for a plain range scan).
+pub const INPUT_CHANNELS: usize = 1;
+/// Values [`predict`] returns.
+pub const OUTPUT_LEN: usize = 2;
+/// Trainable parameters of the (float) model.
+pub const PARAMS: usize = 343298;
+/// Multiply-accumulates per inference.
+pub const MACS: usize = 342784;
+/// Bytes of weights, biases and requantization constants in flash.
+pub const WEIGHT_BYTES: usize = 348952;
+/// Bytes of [`Scratch`], the only RAM the model needs besides its input and output.
+pub const SCRATCH_BYTES: usize = core::mem::size_of::<Scratch>();
+/// Bytes of the activation arena ([`Scratch`]).
+pub const ARENA_BYTES: usize = 1337;
+/// The input quantization: `q = round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT`.
+pub const INPUT_QUANT_SCALE: f32 = 0.039215688;
+pub const INPUT_ZERO_POINT: i32 = -128;
+/// The int8 output's real value is `OUTPUT_QUANT_SCALE * (q - OUTPUT_ZERO_POINT)` (before tanh).
+pub const OUTPUT_QUANT_SCALE: f32 = 0.009215428;
+pub const OUTPUT_ZERO_POINT: i32 = -76;
+/// Where the quantized input and the int8 outputs live in the arena.
+const INPUT_AT: usize = 0;
+const OUTPUT_AT: usize = 1335;
+const _: () = assert!(INPUT_AT + INPUT_LEN * INPUT_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(OUTPUT_AT + OUTPUT_LEN <= ARENA_BYTES);
+/// Limits of an int8 value, as i32 for clamping.
+const INT8_MIN: i32 = i8::MIN as i32;
+const INT8_MAX: i32 = i8::MAX as i32;
+/// Q15 value of 1.0 in [`output_q15`].
+pub const Q15_ONE: i32 = 32767;
+/// tanh of every int8 output code in Q15 (`TANH_Q15[q + 128] = round(32767 tanh(dequantized q))`):
+/// the FPU-free output stage.
+static TANH_Q15: [i16; 256] = [
+    -14601, -14358, -14113, -13866, -13617, -13367, -13114, -12859, -12603, -12345, -12085, -11823,
+    -11560, -11294, -11027, -10759, -10489, -10217, -9943, -9669, -9392, -9114, -8835, -8554, -8272,
+    -7989, -7704, -7418, -7131, -6843, -6554, -6263, -5972, -5679, -5386, -5092, -4797, -4501,
+    -4204, -3907, -3609, -3310, -3011, -2711, -2411, -2111, -1810, -1509, -1207, -906, -604, -302,
+    0, 302, 604, 906, 1207, 1509, 1810, 2111, 2411, 2711, 3011, 3310, 3609, 3907, 4204, 4501, 4797,
+    5092, 5386, 5679, 5972, 6263, 6554, 6843, 7131, 7418, 7704, 7989, 8272, 8554, 8835, 9114, 9392,
+    9669, 9943, 10217, 10489, 10759, 11027, 11294, 11560, 11823, 12085, 12345, 12603, 12859, 13114,
+    13367, 13617, 13866, 14113, 14358, 14601, 14842, 15081, 15318, 15553, 15786, 16017, 16246,
+    16472, 16697, 16919, 17140, 17358, 17574, 17788, 18000, 18210, 18418, 18623, 18826, 19028,
+    19227, 19424, 19618, 19811, 20002, 20190, 20376, 20560, 20742, 20922, 21100, 21276, 21449,
+    21621, 21790, 21958, 22123, 22286, 22448, 22607, 22764, 22919, 23073, 23224, 23373, 23520,
+    23666, 23809, 23951, 24091, 24228, 24364, 24498, 24631, 24761, 24890, 25017, 25142, 25265,
+    25387, 25506, 25625, 25741, 25856, 25969, 26080, 26190, 26298, 26405, 26510, 26614, 26716,
+    26816, 26915, 27013, 27109, 27203, 27296, 27388, 27478, 27567, 27655, 27741, 27826, 27909,
+    27992, 28073, 28152, 28231, 28308, 28384, 28459, 28532, 28605, 28676, 28746, 28815, 28883,
+    28950, 29016, 29080, 29144, 29206, 29268, 29329, 29388, 29447, 29504, 29561, 29617, 29671,
+    29725, 29778, 29831, 29882, 29932, 29982, 30031, 30078, 30126, 30172, 30217, 30262, 30306,
+    30350, 30392, 30434, 30475, 30515, 30555, 30594, 30633, 30670, 30707, 30744, 30780, 30815,
+    30850, 30884, 30917, 30950, 30982, 31014, 31045, 31076, 31106, 31135, 31164, 31193, 31221,
+    31249,
+];
+/// Beams of the scan the model takes. From the model's metadata (`tinylidar.scan.beams`).
+pub const SCAN_BEAMS: usize = 1081;
+/// The model takes every n-th beam of a 1081-beam Hokuyo UST-10LX scan. From the model's metadata (`tinylidar.scan.decimation`).
+pub const SCAN_DECIMATION: usize = 1;
+/// Angle of the first beam. From the model's metadata (`tinylidar.scan.angle_min_rad`).
+pub const SCAN_ANGLE_MIN_RAD: f32 = -2.3561945;
+/// Angle between the model's beams. From the model's metadata (`tinylidar.scan.angle_increment_rad`).
+pub const SCAN_ANGLE_INCREMENT_RAD: f32 = 0.004363323;
+/// Ranges are clipped to this before the model sees them. From the model's metadata (`tinylidar.scan.range_max_m`).
+pub const SCAN_RANGE_MAX_M: f32 = 10.0;
+/// The model's input is range (m) times this. From the model's metadata (`tinylidar.input.scale`).
+pub const INPUT_SCALE: f32 = 1.0;
+/// steering (rad) = STEERING_OFFSET_RAD + STEERING_SCALE_RAD * output[0]. From the model's metadata (`tinylidar.output.steering.offset`).
+pub const STEERING_OFFSET_RAD: f32 = 0.0;
+/// See [`STEERING_OFFSET_RAD`]. From the model's metadata (`tinylidar.output.steering.scale`).
+pub const STEERING_SCALE_RAD: f32 = 1.0;
+/// speed (m/s) = SPEED_OFFSET_MPS + SPEED_SCALE_MPS * output[1]. From the model's metadata (`tinylidar.output.speed.offset`).
+pub const SPEED_OFFSET_MPS: f32 = 0.0;
+/// See [`SPEED_OFFSET_MPS`]. From the model's metadata (`tinylidar.output.speed.scale`).
+pub const SPEED_SCALE_MPS: f32 = 8.0;
+/// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
+pub const WEIGHTS_FILE: &str = "mlp256_l_int8.weights.bin";
+/// sha256 of [`WEIGHTS_FILE`]'s bytes.
+pub const WEIGHTS_SHA256: &str = "a9375391d6629c7992bd46034a38b23f2e2e03ca160f5e71b0dc6f1102195689";
+/// Bytes of [`WEIGHTS_FILE`].
+pub const WEIGHTS_LEN: usize = 342784;
+/// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
+/// flash. A file of another length does not compile.
+static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!("mlp256_l_int8.weights.bin");
+/// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
+const fn weights(at: usize, len: usize) -> &'static [u8] {
+    WEIGHTS.split_at(at).1.split_at(len).0
+}
+/// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
+/// fixed at compile time (see the layer table above).
+pub struct Scratch {
+    arena: [i8; ARENA_BYTES],
+}
+impl Scratch {
+    /// Zeroed scratch; `const` so it can live in a `static`.
+    pub const fn new() -> Self {
+        Scratch { arena: [0; ARENA_BYTES] }
+    }
+}
+impl Default for Scratch {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+/// Runs the model on one scan (`[position][channel]` ranges, as the float model takes them)
+/// and returns its [`OUTPUT_LEN`] outputs. Float is used only to quantize the input and to
+/// dequantize the outputs.
+pub fn predict(
+    scan: &[f32; INPUT_LEN * INPUT_CHANNELS],
+    scratch: &mut Scratch,
+) -> [f32; OUTPUT_LEN] {
+    for (q, &x) in scratch
+        .arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS]
+        .iter_mut()
+        .zip(scan)
+    {
+        *q = quantize_input(x);
+    }
+    let raw = run(&mut scratch.arena);
+    let mut out = [0.0f32; OUTPUT_LEN];
+    for (y, &q) in out.iter_mut().zip(&raw) {
+        *y = tanh(dequantize_output(q));
+    }
+    out
+}
+/// Runs the model on an already-quantized scan (see [`quantize_input`]) and returns the raw
+/// int8 outputs (before the output activation): integer arithmetic only.
+pub fn predict_quantized(
+    scan: &[i8; INPUT_LEN * INPUT_CHANNELS],
+    scratch: &mut Scratch,
+) -> [i8; OUTPUT_LEN] {
+    scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].copy_from_slice(scan);
+    run(&mut scratch.arena)
+}
+/// `clamp(round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT, -128, 127)`, rounding half away
+/// from zero; NaN becomes the code of 0.0.
+pub fn quantize_input(x: f32) -> i8 {
+    let q = round_half_away_from_zero(x / INPUT_QUANT_SCALE)
+        .saturating_add(INPUT_ZERO_POINT);
+    q.clamp(INT8_MIN, INT8_MAX) as i8
+}
+/// The real value of an int8 output code (before the output activation).
+pub fn dequantize_output(q: i8) -> f32 {
+    OUTPUT_QUANT_SCALE * (q as i32 - OUTPUT_ZERO_POINT) as f32
+}
+/// tanh of [`predict_quantized`]'s outputs in Q15 (`Q15_ONE` = 1.0), by table lookup:
+/// no floating point at all.
+pub fn output_q15(raw: &[i8; OUTPUT_LEN]) -> [i16; OUTPUT_LEN] {
+    let mut out = [0i16; OUTPUT_LEN];
+    for (y, &q) in out.iter_mut().zip(raw) {
+        *y = TANH_Q15[(q as i32 - INT8_MIN) as usize];
+    }
+    out
+}
+/// The layers in order, on the arena; returns the int8 outputs.
+fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
+    dense1(arena);
+    dense2(arena);
+    dense3(arena);
+    let mut raw = [0i8; OUTPUT_LEN];
+    raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]);
+    raw
+}
+const DENSE1_IN_FEATURES: usize = 1081;
+const DENSE1_READ_AT: usize = 0;
+const DENSE1_WRITE_AT: usize = 1081;
+const DENSE1_OUT_CHANNELS: usize = 256;
+const DENSE1_ROW_LEN: usize = 1081;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE1_WEIGHT_AT: usize = 0;
+static DENSE1_WEIGHT: &[u8] = weights(
+    DENSE1_WEIGHT_AT,
+    DENSE1_OUT_CHANNELS * DENSE1_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
+    -632092, -724384, -625977, -555913, -40944, -263746, 54898, -374863, 12673, -271389, -294436,
+    -494940, 316093, -345166, -303936, -175808, -333019, 436106, -159676, 421119, 618526, -678337,
+    -302068, -14259, -73811, -42216, -443705, -654268, 108240, -459858, -670195, -649580, 142374,
+    165164, -128500, -504338, 137210, -286906, 90068, -65514, 132112, -128846, 218913, 46722,
+    -163505, 204611, 114082, 319777, -459712, -447222, -123357, 499115, 550475, -551209, -319028,
+    473976, 249891, -260113, 221412, -5293, -330632, 536423, -232670, -792427, -253411, -356069,
+    -261977, 150283, 157507, -237438, 471769, -411776, -428689, -418584, -21140, -219517, 69403,
+    40759, -134913, -882744, -180136, -497120, -588681, -649139, -85290, -480206, -191842, -502120,
+    -557646, -183212, 135756, -38813, 718771, -339964, 134353, 94150, -165967, -600756, -373716,
+    80822, -300069, 280740, -554008, -882516, -23541, -287142, -439218, -819032, 659905, 150388,
+    47003, 74403, -253417, -698374, 427701, -193045, -167589, -559256, 23316, -429480, -206034,
+    -688815, 129272, 527657, 68615, -404662, -533949, -326203, -762537, 100248, 117751, -231709,
+    -60202, 50910, -4621, -569860, 687045, -128969, 635031, 200637, -102292, 169217, -634054,
+    -132652, -122360, -31742, 52284, 491450, 299925, 310352, 162133, 533835, -76946, 594531, 339034,
+    -484268, -520054, 521956, -320068, -259284, -259333, -700510, 363162, -528330, 269524, -193797,
+    -52836, -148810, -94537, -104658, -380882, -337013, 333201, -72503, -758658, -179344, -168615,
+    123788, -652648, -146953, 517229, -259499, -82835, 65131, 611999, -614121, 16735, -396762,
+    -651855, 93115, 25085, -293867, -461502, -919622, -429338, -62516, -880470, 459241, -53884,
+    -425339, 392458, -84230, 219717, -46561, -280645, 63082, -182270, 831590, 438502, 106063,
+    -209914, -413927, 175788, -863268, -561834, -750315, -178651, -495668, -47215, -511536, -431802,
+    110723, -57955, 116478, 31221, 425, -299345, 398134, 76679, -620295, -251294, -146699, -23750,
+    -340067, -596370, 230446, -116959, -557754, -653535, 271574, -27189, 46987, 191781, 429300,
+    -418001, -615999, -906795, 259817, -441330, -457728, 131321, -574699, -652523, -459948, 326730,
+    -386515,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
+    1540367428, 1507388736, 1532984156, 1592136183, 1572388843, 1569512865, 1531109542,
+    1520951722, 1545744825, 1552449583, 1548586993, 1497821756, 1531632929, 1525519343,
+    1532770028, 1544158919, 1565825621, 1568363833, 1695884173, 1559562046, 1531999532,
+    1500366598, 1537628513, 1595189330, 1564835362, 1541927977, 1532048092, 1546844137,
+    1543879492, 1608247988, 1549502837, 1526408505, 1572195929, 1530354128, 1736154819,
+    1529275533, 1537607962, 1594195756, 1558003818, 1526579210, 1653608647, 1541419838,
+    1551444077, 1575904552, 1538154883, 1525869704, 1580451789, 1555417377, 1547282171,
+    1574316326, 1560239400, 1554782285, 1546276996, 1552940487, 1556283170, 1527747633,
+    1570678305, 1583446597, 1529772071, 1553322337, 1571557025, 1573405619, 1548527660,
+    1648268541, 1667266930, 1633448299, 1548960888, 1516632203, 1560406128, 1553165056,
+    1510799536, 1511633011, 1620090657, 1544271121, 1528763415, 1541312774, 1549541619,
+    1545319055, 1653190998, 1501853395, 1548747257, 1577736407, 1600596558, 1536392636,
+    1531781592, 1542587763, 1551931665, 1529222995, 1559493598, 1568444380, 1633385320,
+    1577719503, 1577596528, 1511029409, 1547442436, 1551545671, 1561976787, 1542315960,
+    1564938780, 1508340379, 1532639264, 1537014635, 1549066461, 1560579154, 1547558781,
+    1524952865, 1538305204, 1570236956, 1527581071, 1542713721, 1553266816, 1523971390,
+    1591099021, 1536385178, 1562753747, 1556199309, 1616568981, 1572494084, 1529438117,
+    1498110464, 1579272096, 1535732519, 1550044621, 1558188445, 1543520347, 1500285057,
+    1559794405, 1590115557, 1540497032, 1527929277, 1546185843, 1510222948, 1707154564,
+    1546478528, 1574890262, 1537372288, 1563392153, 1796659232, 1594659313, 1528773525,
+    1559295546, 1755781007, 1529462812, 1526163053, 1562617845, 1547027936, 1536976516,
+    1542798576, 1561433180, 1509188438, 1576037139, 1612530879, 1541897979, 1532348567,
+    1549188938, 1523281772, 1544805778, 1546378425, 1531660772, 1575552700, 1555170931,
+    1597141341, 1534313341, 1563462424, 1518018732, 1532216643, 1661386366, 1636293616,
+    1556131524, 1524513174, 1583732985, 1547574691, 1532550763, 1564905965, 1496372580,
+    1569342657, 1530431857, 1616134593, 1579080508, 1555335007, 1536583727, 1580753756,
+    1575709981, 1536626818, 1538538059, 1544750257, 1537855402, 1554530536, 1518932090,
+    1523858360, 1556664855, 1570185910, 1525668006, 1518841931, 1580422123, 1523857863,
+    1540233184, 1591599205, 1547821966, 1590312780, 1532625011, 1553710320, 1527029178,
+    1528210528, 1522745292, 1532992609, 1550779484, 1529252827, 1564749015, 1592081325,
+    1559130310, 1585649364, 1566944821, 1500848883, 1525093905, 1499626431, 1530603557,
+    1535544577, 1539141827, 1533460144, 1533211046, 1546795411, 1554514460, 1520505401,
+    1583149437, 1589393787, 1590058379, 1576098295, 1542265411, 1526566615, 1519843460,
+    1547826441, 1556186713, 1539542903, 1585124983, 1546042483, 1578553972, 1523399277,
+    1501518779, 1516983725, 1563798698, 1558043262, 1558550905, 1602992737, 1556961187,
+    1565148102, 1546644262, 1570750068, 1529933164, 1515663158, 1564511519, 1585206855,
+    1562722091, 1552039226, 1530574056, 1522454595,
+];
+static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
+    -11, -11, -11, -11, -11, -11, -11, -11, -11,
+];
+const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE1_CLAMP_MIN: i32 = -128;
+const DENSE1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE1_ROW_LEN == DENSE1_IN_FEATURES);
+const _: () = assert!(
+    DENSE1_READ_AT + DENSE1_IN_FEATURES <= ARENA_BYTES && DENSE1_WRITE_AT +
+    DENSE1_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE1_WRITE_AT + DENSE1_OUT_CHANNELS <= DENSE1_READ_AT || DENSE1_READ_AT +
+    DENSE1_IN_FEATURES <= DENSE1_WRITE_AT
+);
+/// dense1: Dense 1081 -> 256, relu (ONNX node `sequential_3_1/dense_12_1/MatMul`). Reads arena 0..1081, writes 1081..1337.
+fn dense1(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE1_OUT_CHANNELS {
+        let acc = DENSE1_BIAS[c]
+            + dot_i8(
+                &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
+                &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
+            );
+        arena[DENSE1_WRITE_AT + c] = requantize(
+            acc,
+            DENSE1_MULTIPLIER[c],
+            DENSE1_SHIFT[c],
+            DENSE1_OUTPUT_ZERO_POINT,
+            DENSE1_CLAMP_MIN,
+            DENSE1_CLAMP_MAX,
+        );
+    }
+}
+const DENSE2_IN_FEATURES: usize = 256;
+const DENSE2_READ_AT: usize = 1081;
+const DENSE2_WRITE_AT: usize = 0;
+const DENSE2_OUT_CHANNELS: usize = 256;
+const DENSE2_ROW_LEN: usize = 256;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE2_WEIGHT_AT: usize = 276736;
+static DENSE2_WEIGHT: &[u8] = weights(
+    DENSE2_WEIGHT_AT,
+    DENSE2_OUT_CHANNELS * DENSE2_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
+    -184028, -5199, 19004, 136506, 345238, -17589, 109151, -59448, -284152, -81336, 138257, -121355,
+    -400389, 22363, -113205, -412014, 119191, 93773, 305655, -125512, -55770, -1712, -144081,
+    242762, 101440, -3255, -3558, 51243, 111800, 146904, -106403, 65067, 43778, -77474, -169462,
+    240928, -112878, 82819, 113293, -148521, -59765, -103515, -36592, 39967, -211328, -263135,
+    -29475, 183133, 160181, 234771, -406668, 210351, -6475, -186456, -82791, -91410, 10465, -268063,
+    -155447, 181496, 97463, -176256, 141689, 253944, -139122, -133575, 83320, -100435, -155597,
+    -237543, -45586, -53568, -104384, -242628, -163225, -167096, -267877, -114349, -83780, -106986,
+    21758, -12587, 151376, -55829, 16358, -75798, -281208, 97246, 167692, 17367, -85505, 98743,
+    -203491, -124402, -125424, -150160, -29171, 13171, -60230, -59018, -37043, -259437, 265793,
+    -13358, 104116, 76025, -77834, -77840, -98189, 74321, -217506, -61123, 183278, -44658, -130374,
+    -376507, -63811, 269102, -147701, 231329, -69492, -50292, -72479, -170285, -75786, -96661,
+    174124, 251223, 139542, 370552, -98384, 7251, 354865, 320374, -190295, 332831, 144619, 34796,
+    -139567, -167891, -182409, 121386, 127310, 72948, -115152, 189459, 97648, 39560, 12110, 124583,
+    46349, 38120, -22760, 218156, -280012, 32874, 179932, -27115, 21674, 43909, 375183, 110153,
+    107761, -22090, 63661, -173192, 234059, -22368, -5787, 163676, -337569, -43843, 177016, -415734,
+    -175201, -14328, -92776, -130917, 4766, 69668, 257173, 175280, 419, -16745, -94572, -155906,
+    148847, -256269, -99218, 13824, 27871, 178279, -120999, -387578, -154190, -93044, 48183,
+    -155164, -27005, -57198, 130357, 12674, 96476, 335888, -55118, -2146, -310282, -227409, -152087,
+    -25848, 114087, 84553, 16318, 286878, 163343, 44783, -103210, 422, -123176, -30815, 37612,
+    -133635, 361295, 60488, -43769, -66857, 43339, -9823, -110621, -7802, 107907, 284828, 126550,
+    104464, 229456, -2922, 134139, -259466, 19456, -5633, 14863, -105299, 276890, -241412, -161457,
+    -11165, 255419, -105969, 89943, 221898, -25606, -49206, -225359, 74680, -154002, 301802,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
+    1504420124, 1484918566, 1509210616, 1530090462, 1494791532, 1495108678, 1471668722,
+    1510743903, 1487623005, 1530859521, 1498234837, 1531186832, 1472632236, 1553498612,
+    1499185870, 1466071025, 1497669089, 1532164436, 1504376442, 1509390475, 1542078468,
+    1525389648, 1469929708, 1473051540, 1495541569, 1489523058, 1603234640, 1529173146,
+    1570721777, 1531154221, 1532463062, 1566894094, 1534171277, 1620411406, 1512468525,
+    1483072662, 1546015758, 1498036357, 1538989045, 1469927695, 1582432093, 1483348541,
+    1526670004, 1467070671, 1569192314, 1505399942, 1477305069, 1530770245, 1499058851,
+    1495421394, 1512082234, 1499413639, 1491248585, 1497869481, 1502099861, 1483245074,
+    1469181886, 1574068660, 1469565258, 1496687559, 1543187821, 1530898372, 1464868973,
+    1495693549, 1497886591, 1470483781, 1636955895, 1480154745, 1477421822, 1477867597,
+    1499697872, 1512575716, 1473735752, 1506767461, 1528311087, 1524563420, 1468779189,
+    1463009281, 1498909085, 1470300298, 1466729169, 1570965751, 1541321486, 1567716195,
+    1590237829, 1602990767, 1566591946, 1505442718, 1509548192, 1484303902, 1480879419,
+    1478578380, 1528665976, 1480843688, 1509760663, 1472086919, 1453601212, 1590645155,
+    1475918930, 1487686918, 1473746018, 1537950246, 1468608186, 1471464405, 1477412562,
+    1508703848, 1530976475, 1489410734, 1656722563, 1504633097, 1460287429, 1501341873,
+    1486329766, 1532020810, 1479181671, 1508501845, 1531150699, 1469267739, 1519465143,
+    1485483811, 1486446418, 1494431611, 1487029780, 1542590469, 1529852326, 1502331153,
+    1521553208, 1540869773, 1488970495, 1509490823, 1662038443, 1559339980, 1502062621,
+    1507313180, 1474962462, 1491893947, 1535265332, 1564106115, 1530935410, 1541057383,
+    1493624708, 1456484002, 1542219175, 1476198936, 1552573546, 1484075932, 1513969604,
+    1482782692, 1549497309, 1555106279, 1548700974, 1497092873, 1586304464, 1479705146,
+    1523047545, 1494411180, 1520706146, 1674311286, 1505552224, 1536206602, 1461545240,
+    1475859648, 1515404055, 1471683115, 1644975310, 1524683293, 1533808639, 1496692894,
+    1477653617, 1438810533, 1485738755, 1478579487, 1524931896, 1548270498, 1527630498,
+    1519622256, 1492669247, 1516286646, 1473366873, 1517954602, 1511408187, 1570269158,
+    1617299439, 1472466165, 1511234366, 1471098143, 1633015385, 1479079109, 1525586417,
+    1503649152, 1505102725, 1544853060, 1518821090, 1549055460, 1640696517, 1596379836,
+    1507560676, 1601830787, 1510837909, 1506036749, 1467120895, 1584740378, 1485254733,
+    1489900492, 1518373705, 1491637896, 1512913393, 1528137367, 1473298532, 1513255399,
+    1464526867, 1652955370, 1514935533, 1470795290, 1494644786, 1510345434, 1471134175,
+    1560023287, 1594528498, 1496180489, 1564860480, 1497551732, 1478640783, 1523901552,
+    1449977343, 1485562216, 1466831328, 1522001499, 1518011469, 1515656583, 1485893855,
+    1491926356, 1542723125, 1486997270, 1478026823, 1497937520, 1523053684, 1473166481,
+    1599515054, 1487693258, 1560481039, 1535625354, 1510183087, 1488402532, 1572039575,
+    1469780043, 1478033567, 1457096753, 1662019924, 1499723839, 1507127885, 1468974247,
+    1471131961, 1593930240, 1506976811, 1534755545,
+];
+static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE2_CLAMP_MIN: i32 = -128;
+const DENSE2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE2_ROW_LEN == DENSE2_IN_FEATURES);
+const _: () = assert!(
+    DENSE2_READ_AT + DENSE2_IN_FEATURES <= ARENA_BYTES && DENSE2_WRITE_AT +
+    DENSE2_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE2_WRITE_AT + DENSE2_OUT_CHANNELS <= DENSE2_READ_AT || DENSE2_READ_AT +
+    DENSE2_IN_FEATURES <= DENSE2_WRITE_AT
+);
+/// dense2: Dense 256 -> 256, relu (ONNX node `sequential_3_1/dense_13_1/MatMul`). Reads arena 1081..1337, writes 0..256.
+fn dense2(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE2_OUT_CHANNELS {
+        let acc = DENSE2_BIAS[c]
+            + dot_i8(
+                &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
+                &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
+            );
+        arena[DENSE2_WRITE_AT + c] = requantize(
+            acc,
+            DENSE2_MULTIPLIER[c],
+            DENSE2_SHIFT[c],
+            DENSE2_OUTPUT_ZERO_POINT,
+            DENSE2_CLAMP_MIN,
+            DENSE2_CLAMP_MAX,
+        );
+    }
+}
+const DENSE3_IN_FEATURES: usize = 256;
+const DENSE3_READ_AT: usize = 0;
+const DENSE3_WRITE_AT: usize = 1335;
+const DENSE3_OUT_CHANNELS: usize = 2;
+const DENSE3_ROW_LEN: usize = 256;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE3_WEIGHT_AT: usize = 342272;
+static DENSE3_WEIGHT: &[u8] = weights(
+    DENSE3_WEIGHT_AT,
+    DENSE3_OUT_CHANNELS * DENSE3_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [-304247, -94351];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [1386260902, 1366526362];
+static DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [-7, -7];
+const DENSE3_OUTPUT_ZERO_POINT: i32 = -76;
+/// Output clamp: int8's range.
+const DENSE3_CLAMP_MIN: i32 = -128;
+const DENSE3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE3_ROW_LEN == DENSE3_IN_FEATURES);
+const _: () = assert!(
+    DENSE3_READ_AT + DENSE3_IN_FEATURES <= ARENA_BYTES && DENSE3_WRITE_AT +
+    DENSE3_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE3_WRITE_AT + DENSE3_OUT_CHANNELS <= DENSE3_READ_AT || DENSE3_READ_AT +
+    DENSE3_IN_FEATURES <= DENSE3_WRITE_AT
+);
+/// dense3: Dense 256 -> 2, tanh (ONNX node `sequential_3_1/dense_14_1/MatMul`). Reads arena 0..256, writes 1335..1337.
+fn dense3(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE3_OUT_CHANNELS {
+        let acc = DENSE3_BIAS[c]
+            + dot_i8(
+                &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
+                &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
+            );
+        arena[DENSE3_WRITE_AT + c] = requantize(
+            acc,
+            DENSE3_MULTIPLIER[c],
+            DENSE3_SHIFT[c],
+            DENSE3_OUTPUT_ZERO_POINT,
+            DENSE3_CLAMP_MIN,
+            DENSE3_CLAMP_MAX,
+        );
+    }
+}
+/// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
+/// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
+/// single i32 running sum of i32 products does not (integer sums are exact in any order).
+const DOT_I8_LANES: usize = 32;
+/// Integer dot product of int8 `x` with int8 weights `w` (stored as bytes): products summed in
+/// i32 (no overflow: |x w| <= 2^14 and rows are far shorter than 2^31 / 2^14).
+#[inline(always)]
+fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
+    let mut lanes = [0i32; DOT_I8_LANES];
+    let x_chunks = x.chunks_exact(DOT_I8_LANES);
+    let w_chunks = w.chunks_exact(DOT_I8_LANES);
+    let tail: i32 = x_chunks
+        .remainder()
+        .iter()
+        .zip(w_chunks.remainder())
+        .map(|(&a, &b)| a as i32 * b as i8 as i32)
+        .sum();
+    for (xs, ws) in x_chunks.zip(w_chunks) {
+        for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
+            *lane += (a as i16 * b as i8 as i16) as i32;
+        }
+    }
+    lanes.iter().sum::<i32>() + tail
+}
+/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+#[inline(always)]
+fn requantize(
+    acc: i32,
+    multiplier: i32,
+    shift: i32,
+    zero_point: i32,
+    min: i32,
+    max: i32,
+) -> i8 {
+    let left = if shift > 0 { shift } else { 0 };
+    let right = if shift > 0 { 0 } else { -shift };
+    let scaled = rounding_divide_by_pot(
+        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
+        right,
+    );
+    let y = scaled + zero_point;
+    (if y < min { min } else if y > max { max } else { y }) as i8
+}
+/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
+/// saturates i32::MIN^2.
+#[inline(always)]
+fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
+    if a == i32::MIN && b == i32::MIN {
+        return i32::MAX;
+    }
+    let product = a as i64 * b as i64;
+    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
+    ((product + nudge) / (1i64 << 31)) as i32
+}
+/// x / 2^exponent rounded to nearest, ties away from zero.
+#[inline(always)]
+fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
+    let mask = ((1i64 << exponent) - 1) as i32;
+    let remainder = x & mask;
+    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
+    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+}
+/// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
+/// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
+fn round_half_away_from_zero(v: f32) -> i32 {
+    let truncated = v as i32;
+    let fraction = v - truncated as f32;
+    if fraction >= 0.5 {
+        truncated.saturating_add(1)
+    } else if fraction <= -0.5 {
+        truncated.saturating_sub(1)
+    } else {
+        truncated
+    }
+}
+/// Beyond this |x|, tanh(x) rounds to +-1 in f32 (1 - tanh(9) = 3e-8 < half an ulp of 1).
+const TANH_SATURATION: f32 = 9.0;
+/// tanh(x) = 1 - 2 / (exp(2x) + 1) for x >= 0, odd symmetry otherwise. Absolute error below
+/// 3e-7 over all finite inputs (the compiler's tests sweep it against std's tanh).
+pub fn tanh(x: f32) -> f32 {
+    let magnitude = if x < 0.0 { -x } else { x };
+    let t = if magnitude >= TANH_SATURATION {
+        1.0
+    } else {
+        1.0 - 2.0 / (exp(2.0 * magnitude) + 1.0)
+    };
+    if x < 0.0 { -t } else { t }
+}
+const LOG2_E: f32 = core::f32::consts::LOG2_E;
+/// ln 2 split in a high part exact in f32 and a low correction (Cody-Waite reduction).
+const LN_2_HIGH: f32 = 0.693_145_75;
+const LN_2_LOW: f32 = 1.428_606_8e-6;
+/// Taylor coefficients 1/n! of exp on the reduced range |r| <= ln(2)/2.
+const EXP_TAYLOR: [f32; 7] = [
+    1.0, 1.0, 0.5,
+    1.0 / 6.0,
+    1.0 / 24.0,
+    1.0 / 120.0,
+    1.0 / 720.0,
+];
+/// f32 exponent bias and mantissa width, to build 2^k from its bits.
+const F32_EXPONENT_BIAS: i32 = 127;
+const F32_MANTISSA_BITS: u32 = 23;
+/// exp(x) for 0 <= x <= 2 * TANH_SATURATION: x = k ln 2 + r, exp(r) by a degree-6 Taylor
+/// polynomial (relative error below 2e-7 for |r| <= 0.35), times 2^k built from bits.
+fn exp(x: f32) -> f32 {
+    let k = (x * LOG2_E + 0.5) as i32;
+    let r = (x - k as f32 * LN_2_HIGH) - k as f32 * LN_2_LOW;
+    let mut polynomial = 0.0f32;
+    for coefficient in EXP_TAYLOR.iter().rev() {
+        polynomial = polynomial * r + coefficient;
+    }
+    let scale = f32::from_bits(((k + F32_EXPONENT_BIAS) as u32) << F32_MANTISSA_BITS);
+    polynomial * scale
+}

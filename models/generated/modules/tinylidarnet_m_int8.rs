@@ -1,0 +1,942 @@
+//! tinylidarnet_m.onnx compiled to int8 by tinylidar-compile 0.1.0: do not edit by hand.
+//!
+//! - Source model: `tinylidarnet_m.onnx`, sha256 `96283260211f2722cd5ac30dc96fe7eb96f762c058849d2a048d4d7dc014da50`
+//! - Input: 541 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
+//! - Parameters: 111,886; multiply-accumulates per inference: 687,680
+//! - RAM: 3,733 B of scratch (the caller's [`Scratch`]) + 2164 B input + 8 B output (f32), + a 64 B row buffer on the stack
+//! - Flash: 116,264 B of constants plus code; the weight matrices (111,488 B) are in `tinylidarnet_m_int8.weights.bin` (sha256 `dcf97f7fa64266bfdd40c8d7d08430e40cfdfaea9e71627f35ffbd47e766cb77`), next to this file
+//! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
+//! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 8.993305e-3, zero point -88, then tanh in f32
+//!
+//! Scheme: TensorFlow Lite int8. Weights symmetric per output channel in [-127, 127]; activations
+//! asymmetric per tensor; int32 bias at scale s_in * s_w[c] with the input zero point folded in, so
+//! `acc = bias[c] + sum(x * w)` over raw int8 values. Requantization, gemmlowp's rounding:
+//! `y = clamp(zero_point + rounding_divide_by_pot(saturating_rounding_doubling_high_mul(acc << max(shift, 0),
+//! multiplier[c]), max(-shift, 0)))`, where the high multiply rounds to nearest with ties toward +infinity
+//! (`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the
+//! division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.
+//!
+//! Layers:
+//!
+//! | layer | op | input | output | params | MACs | flash B | output scale | zero point | reads | writes | in place |
+//! |---|---|---|---|---|---|---|---|---|---|---|---|
+//! | conv1 | Conv1d k10 s4 relu | 541x1 | 133x24 | 264 | 31920 | 528 | 3.2953225e-2 | -128 | 0..541 | 541..3733 | no |
+//! | conv2 | Conv1d k8 s4 relu | 133x24 | 32x36 | 6948 | 221184 | 7344 | 2.8807284e-2 | -128 | 541..3733 | 541..1693 | yes |
+//! | conv3 | Conv1d k4 s2 relu | 32x36 | 15x48 | 6960 | 103680 | 7488 | 2.8074052e-2 | -128 | 541..1693 | 3013..3733 | no |
+//! | conv4 | Conv1d k3 s1 relu | 15x48 | 13x64 | 9280 | 119808 | 9984 | 1.3096245e-2 | -128 | 3013..3733 | 0..832 | no |
+//! | conv5 | Conv1d k3 s1 relu | 13x64 | 11x64 | 12352 | 135168 | 13056 | 9.865994e-3 | -128 | 0..832 | 3029..3733 | no |
+//! | dense1 | Dense relu | 704 | 100 | 70500 | 70400 | 71600 | 6.657761e-3 | -128 | 3029..3733 | 0..100 | no |
+//! | dense2 | Dense relu | 100 | 50 | 5050 | 5000 | 5600 | 5.812533e-3 | -128 | 0..100 | 3683..3733 | no |
+//! | dense3 | Dense relu | 50 | 10 | 510 | 500 | 620 | 5.6822863e-3 | -128 | 3683..3733 | 0..10 | no |
+//! | dense4 | Dense tanh | 10 | 2 | 22 | 20 | 44 | 8.993305e-3 | -88 | 0..10 | 3731..3733 | no |
+//!
+//! Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]
+//! the caller owns (a `static` cell on an MCU keeps it off a small stack).
+#![forbid(unsafe_code)]
+#![allow(
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::approx_constant
+)]
+/// File name of the ONNX model this module was compiled from.
+pub const SOURCE_MODEL: &str = "tinylidarnet_m.onnx";
+/// sha256 of the ONNX model's bytes.
+pub const SOURCE_SHA256: &str = "96283260211f2722cd5ac30dc96fe7eb96f762c058849d2a048d4d7dc014da50";
+/// Scan positions the model takes.
+pub const INPUT_LEN: usize = 541;
+/// Values per scan position (1 for a plain range scan).
+pub const INPUT_CHANNELS: usize = 1;
+/// Values [`predict`] returns.
+pub const OUTPUT_LEN: usize = 2;
+/// Trainable parameters of the (float) model.
+pub const PARAMS: usize = 111886;
+/// Multiply-accumulates per inference.
+pub const MACS: usize = 687680;
+/// Bytes of weights, biases and requantization constants in flash.
+pub const WEIGHT_BYTES: usize = 116264;
+/// Bytes of [`Scratch`], the only RAM the model needs besides its input and output.
+pub const SCRATCH_BYTES: usize = core::mem::size_of::<Scratch>();
+/// Bytes of the activation arena ([`Scratch`]).
+pub const ARENA_BYTES: usize = 3733;
+/// The input quantization: `q = round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT`.
+pub const INPUT_QUANT_SCALE: f32 = 0.039215688;
+pub const INPUT_ZERO_POINT: i32 = -128;
+/// The int8 output's real value is `OUTPUT_QUANT_SCALE * (q - OUTPUT_ZERO_POINT)` (before tanh).
+pub const OUTPUT_QUANT_SCALE: f32 = 0.008993305;
+pub const OUTPUT_ZERO_POINT: i32 = -88;
+/// Where the quantized input and the int8 outputs live in the arena.
+const INPUT_AT: usize = 0;
+const OUTPUT_AT: usize = 3731;
+const _: () = assert!(INPUT_AT + INPUT_LEN * INPUT_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(OUTPUT_AT + OUTPUT_LEN <= ARENA_BYTES);
+/// Limits of an int8 value, as i32 for clamping.
+const INT8_MIN: i32 = i8::MIN as i32;
+const INT8_MAX: i32 = i8::MAX as i32;
+/// Q15 value of 1.0 in [`output_q15`].
+pub const Q15_ONE: i32 = 32767;
+/// tanh of every int8 output code in Q15 (`TANH_Q15[q + 128] = round(32767 tanh(dequantized q))`):
+/// the FPU-free output stage.
+static TANH_Q15: [i16; 256] = [
+    -11304, -11043, -10781, -10518, -10253, -9986, -9718, -9449, -9178, -8906, -8632, -8357, -8081,
+    -7804, -7525, -7245, -6965, -6683, -6400, -6116, -5831, -5545, -5258, -4971, -4683, -4394,
+    -4104, -3814, -3523, -3231, -2939, -2646, -2353, -2060, -1766, -1472, -1178, -884, -589, -295,
+    0, 295, 589, 884, 1178, 1472, 1766, 2060, 2353, 2646, 2939, 3231, 3523, 3814, 4104, 4394, 4683,
+    4971, 5258, 5545, 5831, 6116, 6400, 6683, 6965, 7245, 7525, 7804, 8081, 8357, 8632, 8906, 9178,
+    9449, 9718, 9986, 10253, 10518, 10781, 11043, 11304, 11563, 11820, 12075, 12329, 12581, 12832,
+    13080, 13327, 13572, 13815, 14057, 14296, 14534, 14770, 15004, 15235, 15465, 15694, 15920,
+    16144, 16366, 16586, 16804, 17020, 17235, 17447, 17657, 17865, 18071, 18275, 18477, 18677,
+    18875, 19071, 19265, 19457, 19646, 19834, 20020, 20203, 20385, 20565, 20742, 20918, 21091,
+    21263, 21433, 21600, 21766, 21930, 22091, 22251, 22409, 22565, 22719, 22871, 23021, 23169,
+    23316, 23460, 23603, 23744, 23883, 24020, 24156, 24289, 24421, 24551, 24680, 24806, 24931,
+    25054, 25176, 25296, 25414, 25531, 25646, 25759, 25871, 25981, 26090, 26197, 26302, 26406,
+    26509, 26610, 26710, 26808, 26904, 27000, 27094, 27186, 27277, 27367, 27456, 27543, 27629,
+    27713, 27796, 27878, 27959, 28039, 28117, 28194, 28270, 28345, 28418, 28491, 28562, 28632,
+    28701, 28770, 28836, 28902, 28967, 29031, 29094, 29156, 29217, 29277, 29336, 29394, 29451,
+    29507, 29562, 29617, 29670, 29723, 29775, 29825, 29876, 29925, 29973, 30021, 30068, 30114,
+    30160, 30204, 30248, 30291, 30334, 30376, 30417, 30457, 30497, 30536, 30574, 30612, 30649,
+    30686, 30722, 30757, 30792, 30826, 30860, 30893, 30925, 30957, 30989, 31019, 31050, 31080,
+    31109, 31138, 31166, 31194, 31221, 31248, 31275, 31301, 31326, 31351, 31376, 31400, 31424,
+];
+/// Beams of the scan the model takes. From the model's metadata (`tinylidar.scan.beams`).
+pub const SCAN_BEAMS: usize = 541;
+/// The model takes every n-th beam of a 1081-beam Hokuyo UST-10LX scan. From the model's metadata (`tinylidar.scan.decimation`).
+pub const SCAN_DECIMATION: usize = 2;
+/// Angle of the first beam. From the model's metadata (`tinylidar.scan.angle_min_rad`).
+pub const SCAN_ANGLE_MIN_RAD: f32 = -2.3561945;
+/// Angle between the model's beams. From the model's metadata (`tinylidar.scan.angle_increment_rad`).
+pub const SCAN_ANGLE_INCREMENT_RAD: f32 = 0.008726646;
+/// Ranges are clipped to this before the model sees them. From the model's metadata (`tinylidar.scan.range_max_m`).
+pub const SCAN_RANGE_MAX_M: f32 = 10.0;
+/// The model's input is range (m) times this. From the model's metadata (`tinylidar.input.scale`).
+pub const INPUT_SCALE: f32 = 1.0;
+/// steering (rad) = STEERING_OFFSET_RAD + STEERING_SCALE_RAD * output[0]. From the model's metadata (`tinylidar.output.steering.offset`).
+pub const STEERING_OFFSET_RAD: f32 = 0.0;
+/// See [`STEERING_OFFSET_RAD`]. From the model's metadata (`tinylidar.output.steering.scale`).
+pub const STEERING_SCALE_RAD: f32 = 1.0;
+/// speed (m/s) = SPEED_OFFSET_MPS + SPEED_SCALE_MPS * output[1]. From the model's metadata (`tinylidar.output.speed.offset`).
+pub const SPEED_OFFSET_MPS: f32 = 0.0;
+/// See [`SPEED_OFFSET_MPS`]. From the model's metadata (`tinylidar.output.speed.scale`).
+pub const SPEED_SCALE_MPS: f32 = 8.0;
+/// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
+pub const WEIGHTS_FILE: &str = "tinylidarnet_m_int8.weights.bin";
+/// sha256 of [`WEIGHTS_FILE`]'s bytes.
+pub const WEIGHTS_SHA256: &str = "dcf97f7fa64266bfdd40c8d7d08430e40cfdfaea9e71627f35ffbd47e766cb77";
+/// Bytes of [`WEIGHTS_FILE`].
+pub const WEIGHTS_LEN: usize = 111488;
+/// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
+/// flash. A file of another length does not compile.
+static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!("tinylidarnet_m_int8.weights.bin");
+/// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
+const fn weights(at: usize, len: usize) -> &'static [u8] {
+    WEIGHTS.split_at(at).1.split_at(len).0
+}
+/// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
+/// fixed at compile time (see the layer table above).
+pub struct Scratch {
+    arena: [i8; ARENA_BYTES],
+}
+impl Scratch {
+    /// Zeroed scratch; `const` so it can live in a `static`.
+    pub const fn new() -> Self {
+        Scratch { arena: [0; ARENA_BYTES] }
+    }
+}
+impl Default for Scratch {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+/// Runs the model on one scan (`[position][channel]` ranges, as the float model takes them)
+/// and returns its [`OUTPUT_LEN`] outputs. Float is used only to quantize the input and to
+/// dequantize the outputs.
+pub fn predict(
+    scan: &[f32; INPUT_LEN * INPUT_CHANNELS],
+    scratch: &mut Scratch,
+) -> [f32; OUTPUT_LEN] {
+    for (q, &x) in scratch
+        .arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS]
+        .iter_mut()
+        .zip(scan)
+    {
+        *q = quantize_input(x);
+    }
+    let raw = run(&mut scratch.arena);
+    let mut out = [0.0f32; OUTPUT_LEN];
+    for (y, &q) in out.iter_mut().zip(&raw) {
+        *y = tanh(dequantize_output(q));
+    }
+    out
+}
+/// Runs the model on an already-quantized scan (see [`quantize_input`]) and returns the raw
+/// int8 outputs (before the output activation): integer arithmetic only.
+pub fn predict_quantized(
+    scan: &[i8; INPUT_LEN * INPUT_CHANNELS],
+    scratch: &mut Scratch,
+) -> [i8; OUTPUT_LEN] {
+    scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].copy_from_slice(scan);
+    run(&mut scratch.arena)
+}
+/// `clamp(round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT, -128, 127)`, rounding half away
+/// from zero; NaN becomes the code of 0.0.
+pub fn quantize_input(x: f32) -> i8 {
+    let q = round_half_away_from_zero(x / INPUT_QUANT_SCALE)
+        .saturating_add(INPUT_ZERO_POINT);
+    q.clamp(INT8_MIN, INT8_MAX) as i8
+}
+/// The real value of an int8 output code (before the output activation).
+pub fn dequantize_output(q: i8) -> f32 {
+    OUTPUT_QUANT_SCALE * (q as i32 - OUTPUT_ZERO_POINT) as f32
+}
+/// tanh of [`predict_quantized`]'s outputs in Q15 (`Q15_ONE` = 1.0), by table lookup:
+/// no floating point at all.
+pub fn output_q15(raw: &[i8; OUTPUT_LEN]) -> [i16; OUTPUT_LEN] {
+    let mut out = [0i16; OUTPUT_LEN];
+    for (y, &q) in out.iter_mut().zip(raw) {
+        *y = TANH_Q15[(q as i32 - INT8_MIN) as usize];
+    }
+    out
+}
+/// The layers in order, on the arena; returns the int8 outputs.
+fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
+    conv1(arena);
+    conv2(arena);
+    conv3(arena);
+    conv4(arena);
+    conv5(arena);
+    dense1(arena);
+    dense2(arena);
+    dense3(arena);
+    dense4(arena);
+    let mut raw = [0i8; OUTPUT_LEN];
+    raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]);
+    raw
+}
+const CONV1_IN_LEN: usize = 541;
+const CONV1_IN_CHANNELS: usize = 1;
+const CONV1_OUT_LEN: usize = 133;
+const CONV1_KERNEL: usize = 10;
+const CONV1_STRIDE: usize = 4;
+const CONV1_DILATION: usize = 1;
+const CONV1_READ_AT: usize = 0;
+const CONV1_WRITE_AT: usize = 541;
+const CONV1_OUT_CHANNELS: usize = 24;
+const CONV1_ROW_LEN: usize = 10;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV1_WEIGHT_AT: usize = 0;
+static CONV1_WEIGHT: &[u8] = weights(
+    CONV1_WEIGHT_AT,
+    CONV1_OUT_CHANNELS * CONV1_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
+    -488, 14135, 85469, 29932, 11046, -75661, 28715, 14543, 11613, 192, 47646, -3204, 1000, 27844,
+    37427, 44480, 28846, 2774, 8379, 15515, -5110, -6083, -25464, 11971,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
+    1545831297, 1369984599, 1647709314, 1587931557, 1513824717, 1330967098, 1541100684,
+    1565312782, 1270753386, 1357781976, 1453851679, 1556408457, 1535005847, 1688405288,
+    1511738623, 1595724212, 1501039298, 1554451383, 1547805585, 1597249902, 1396949671,
+    1284552377, 1370888345, 1212351735,
+];
+static CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV1_CLAMP_MIN: i32 = -128;
+const CONV1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
+    CONV1_IN_LEN
+);
+const _: () = assert!(CONV1_READ_AT + CONV1_IN_LEN * CONV1_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv1: Conv1d 541x1 -> 133x24, k10 s4 d1, relu (ONNX node `sequential_1_1/conv1d_5_1/convolution`). Reads arena 0..541, writes 541..3733.
+fn conv1(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV1_OUT_LEN {
+        let start = CONV1_READ_AT + position * CONV1_STRIDE * CONV1_IN_CHANNELS;
+        let mut row = [0i8; CONV1_OUT_CHANNELS];
+        let window = &arena[start..start + CONV1_KERNEL * CONV1_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV1_BIAS[c]
+                + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV1_MULTIPLIER[c],
+                CONV1_SHIFT[c],
+                CONV1_OUTPUT_ZERO_POINT,
+                CONV1_CLAMP_MIN,
+                CONV1_CLAMP_MAX,
+            );
+        }
+        let at = CONV1_WRITE_AT + position * CONV1_OUT_CHANNELS;
+        arena[at..at + CONV1_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV2_IN_LEN: usize = 133;
+const CONV2_IN_CHANNELS: usize = 24;
+const CONV2_OUT_LEN: usize = 32;
+const CONV2_KERNEL: usize = 8;
+const CONV2_STRIDE: usize = 4;
+const CONV2_DILATION: usize = 1;
+const CONV2_READ_AT: usize = 541;
+const CONV2_WRITE_AT: usize = 541;
+const CONV2_OUT_CHANNELS: usize = 36;
+const CONV2_ROW_LEN: usize = 192;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV2_WEIGHT_AT: usize = 240;
+static CONV2_WEIGHT: &[u8] = weights(
+    CONV2_WEIGHT_AT,
+    CONV2_OUT_CHANNELS * CONV2_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
+    253179, 226082, 127626, 55015, -43231, -88579, -325372, -16406, 59523, -62850, 183358, 94704,
+    247041, 84505, 312991, 28018, 54718, -112236, -91103, 181330, 83442, 198478, 145531, 173110,
+    287213, -173631, 146704, 82510, 35801, 35676, 206157, 60920, 416915, 159144, 61451, -21391,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
+    1340486088, 1397596572, 1241964607, 1231078883, 1335808499, 1110594286, 1104921396,
+    1103330230, 1144280658, 1222499301, 1438173844, 1272445954, 1257949030, 1149616120,
+    1419107976, 1440284367, 1451571726, 1198115907, 1184015347, 1233907311, 1208019142,
+    1499290866, 1143797320, 1261274121, 1337496303, 1207996300, 1187169491, 1191969269,
+    1208667497, 1133729727, 1292067200, 1212007597, 1148034619, 1163107859, 1170559042,
+    1143177883,
+];
+static CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV2_CLAMP_MIN: i32 = -128;
+const CONV2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV2_OUT_LEN - 1) * CONV2_STRIDE + (CONV2_KERNEL - 1) * CONV2_DILATION <
+    CONV2_IN_LEN
+);
+const _: () = assert!(CONV2_READ_AT + CONV2_IN_LEN * CONV2_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV2_WRITE_AT + CONV2_OUT_LEN * CONV2_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(CONV2_OUT_CHANNELS <= CONV2_STRIDE * CONV2_IN_CHANNELS);
+/// conv2: Conv1d 133x24 -> 32x36, k8 s4 d1, relu (ONNX node `sequential_1_1/conv1d_6_1/convolution`). Reads arena 541..3733, writes 541..1693; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels).
+fn conv2(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV2_OUT_LEN {
+        let start = CONV2_READ_AT + position * CONV2_STRIDE * CONV2_IN_CHANNELS;
+        let mut row = [0i8; CONV2_OUT_CHANNELS];
+        let window = &arena[start..start + CONV2_KERNEL * CONV2_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV2_BIAS[c]
+                + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV2_MULTIPLIER[c],
+                CONV2_SHIFT[c],
+                CONV2_OUTPUT_ZERO_POINT,
+                CONV2_CLAMP_MIN,
+                CONV2_CLAMP_MAX,
+            );
+        }
+        let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
+        arena[at..at + CONV2_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV3_IN_LEN: usize = 32;
+const CONV3_IN_CHANNELS: usize = 36;
+const CONV3_OUT_LEN: usize = 15;
+const CONV3_KERNEL: usize = 4;
+const CONV3_STRIDE: usize = 2;
+const CONV3_DILATION: usize = 1;
+const CONV3_READ_AT: usize = 541;
+const CONV3_WRITE_AT: usize = 3013;
+const CONV3_OUT_CHANNELS: usize = 48;
+const CONV3_ROW_LEN: usize = 144;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV3_WEIGHT_AT: usize = 7152;
+static CONV3_WEIGHT: &[u8] = weights(
+    CONV3_WEIGHT_AT,
+    CONV3_OUT_CHANNELS * CONV3_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
+    -22759, -77802, -157326, -15227, -5350, 37260, 126683, -97934, 35930, 112228, 29820, 23747,
+    11375, 43826, -169524, 65809, -71131, -10427, -227997, -131674, 108268, 90, -101370, -82727,
+    -220379, 189736, -160267, -77233, -56954, 56561, 66449, 239536, -177694, 3079, 104639, -39475,
+    -128288, -81210, 104479, -56258, -42348, -22301, -30964, -35764, -25954, 46251, 97896, -3744,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
+    1590684970, 1432103178, 1239820985, 1333191334, 1285025989, 1470280276, 1484506964,
+    1200637799, 1229537742, 1290013085, 1440581505, 1414567564, 1258953994, 1240771778,
+    1216925129, 1305223139, 1212252205, 1300280305, 1151978867, 1385445914, 1272002797,
+    1351736319, 1262581427, 1438853293, 1179930644, 1514389090, 1306076869, 1403159892,
+    1218656230, 1208922658, 1295565351, 1269647291, 1245790791, 1196120911, 1308760208,
+    1182260933, 1355964778, 1232306716, 1229552321, 1210619479, 1261051412, 1324892947,
+    1339375754, 1157763347, 1370417245, 1457603699, 1452931169, 1498367336,
+];
+static CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV3_CLAMP_MIN: i32 = -128;
+const CONV3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV3_OUT_LEN - 1) * CONV3_STRIDE + (CONV3_KERNEL - 1) * CONV3_DILATION <
+    CONV3_IN_LEN
+);
+const _: () = assert!(CONV3_READ_AT + CONV3_IN_LEN * CONV3_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV3_WRITE_AT + CONV3_OUT_LEN * CONV3_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv3: Conv1d 32x36 -> 15x48, k4 s2 d1, relu (ONNX node `sequential_1_1/conv1d_7_1/convolution`). Reads arena 541..1693, writes 3013..3733.
+fn conv3(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV3_OUT_LEN {
+        let start = CONV3_READ_AT + position * CONV3_STRIDE * CONV3_IN_CHANNELS;
+        let mut row = [0i8; CONV3_OUT_CHANNELS];
+        let window = &arena[start..start + CONV3_KERNEL * CONV3_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV3_BIAS[c]
+                + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV3_MULTIPLIER[c],
+                CONV3_SHIFT[c],
+                CONV3_OUTPUT_ZERO_POINT,
+                CONV3_CLAMP_MIN,
+                CONV3_CLAMP_MAX,
+            );
+        }
+        let at = CONV3_WRITE_AT + position * CONV3_OUT_CHANNELS;
+        arena[at..at + CONV3_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV4_IN_LEN: usize = 15;
+const CONV4_IN_CHANNELS: usize = 48;
+const CONV4_OUT_LEN: usize = 13;
+const CONV4_KERNEL: usize = 3;
+const CONV4_STRIDE: usize = 1;
+const CONV4_DILATION: usize = 1;
+const CONV4_READ_AT: usize = 3013;
+const CONV4_WRITE_AT: usize = 0;
+const CONV4_OUT_CHANNELS: usize = 64;
+const CONV4_ROW_LEN: usize = 144;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV4_WEIGHT_AT: usize = 14064;
+static CONV4_WEIGHT: &[u8] = weights(
+    CONV4_WEIGHT_AT,
+    CONV4_OUT_CHANNELS * CONV4_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
+    -32789, -62733, 128730, -110933, 149064, 31165, -58062, 190555, 93431, -88599, 13251, -75950,
+    -33788, 95357, 136954, -41451, -69581, -1578, -1110, -260427, 7202, -15214, 75799, -27631,
+    -35871, 75087, -4134, 35080, -91037, 121079, 192666, -50648, -13795, 89129, -56787, 67926,
+    173272, -142749, -181441, 124792, -273071, -181289, -46372, 8226, 211712, -37917, -79583,
+    113213, -40181, -48262, 164082, 165655, -26188, 140605, 183693, 195453, -124264, 23571, -31819,
+    61595, 107210, -9636, -22522, -44987,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
+    1291782576, 1250135387, 1303974958, 1283039276, 1265932843, 1508517064, 1305045765,
+    1264776975, 1351473377, 1349242174, 1351619352, 1256672180, 1609379810, 1268392749,
+    1860666035, 1438253330, 1382400011, 1576939503, 1261893959, 1239525549, 1227733776,
+    1376655793, 1364089829, 1275712102, 1289990397, 1262967647, 1280998363, 1221331434,
+    1381006796, 1355049364, 1303915416, 1273340687, 1233051042, 1410771662, 1355629974,
+    1334605251, 1326239237, 1200294501, 1212709551, 1233622460, 1212523926, 1232619839,
+    1239373262, 1229357616, 1319043222, 1320436438, 1281663896, 1547444636, 1315479994,
+    1253103326, 1271143234, 1403366425, 1220633660, 1333974977, 1248365023, 1278991886,
+    1228981427, 1483737177, 1376032105, 1287657396, 1336364366, 1318549732, 1253606283,
+    1293045319,
+];
+static CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+];
+const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV4_CLAMP_MIN: i32 = -128;
+const CONV4_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV4_OUT_LEN - 1) * CONV4_STRIDE + (CONV4_KERNEL - 1) * CONV4_DILATION <
+    CONV4_IN_LEN
+);
+const _: () = assert!(CONV4_READ_AT + CONV4_IN_LEN * CONV4_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV4_WRITE_AT + CONV4_OUT_LEN * CONV4_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv4: Conv1d 15x48 -> 13x64, k3 s1 d1, relu (ONNX node `sequential_1_1/conv1d_8_1/convolution`). Reads arena 3013..3733, writes 0..832.
+fn conv4(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV4_OUT_LEN {
+        let start = CONV4_READ_AT + position * CONV4_STRIDE * CONV4_IN_CHANNELS;
+        let mut row = [0i8; CONV4_OUT_CHANNELS];
+        let window = &arena[start..start + CONV4_KERNEL * CONV4_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV4_BIAS[c]
+                + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV4_MULTIPLIER[c],
+                CONV4_SHIFT[c],
+                CONV4_OUTPUT_ZERO_POINT,
+                CONV4_CLAMP_MIN,
+                CONV4_CLAMP_MAX,
+            );
+        }
+        let at = CONV4_WRITE_AT + position * CONV4_OUT_CHANNELS;
+        arena[at..at + CONV4_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV5_IN_LEN: usize = 13;
+const CONV5_IN_CHANNELS: usize = 64;
+const CONV5_OUT_LEN: usize = 11;
+const CONV5_KERNEL: usize = 3;
+const CONV5_STRIDE: usize = 1;
+const CONV5_DILATION: usize = 1;
+const CONV5_READ_AT: usize = 0;
+const CONV5_WRITE_AT: usize = 3029;
+const CONV5_OUT_CHANNELS: usize = 64;
+const CONV5_ROW_LEN: usize = 192;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV5_WEIGHT_AT: usize = 23280;
+static CONV5_WEIGHT: &[u8] = weights(
+    CONV5_WEIGHT_AT,
+    CONV5_OUT_CHANNELS * CONV5_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
+    -79235, 72842, 56578, 1899, -12337, -201107, -243357, -132821, -54565, -71579, -12877, -27008,
+    -35338, 44205, -166517, 11997, -9587, -95878, 102249, -87624, -95643, 100952, -79379, 9421,
+    110141, 77025, 179824, 20028, -59642, 13776, 62572, 34195, -161612, 30802, -142293, 308115,
+    50082, -31730, 54315, -225207, -181455, 58069, -134330, -28925, -9486, -116103, -144183, 75729,
+    50689, 44161, 24081, -198809, 83309, 16242, 5922, 177771, 91513, -25819, -18337, 205041, -23332,
+    -131487, -116348, -29330,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
+    1473731867, 1475590839, 1567032539, 1765142658, 1641360343, 1420496714, 1476984941,
+    1489593195, 1540086869, 1554414770, 1466158181, 1453042749, 1894563737, 1684607235,
+    1864283776, 1620927278, 1671156573, 1599437550, 1609705650, 1619538953, 1442199168,
+    1818769960, 1426613602, 1425040161, 1434114736, 1516717949, 1534762266, 1462276614,
+    1574417626, 1440496682, 1514315778, 1796184150, 1434545115, 1561866122, 1583969051,
+    1478419651, 1103286797, 1696946354, 1474496626, 1430579104, 1467881226, 1521169391,
+    1504979119, 1822728666, 1560362768, 1718260056, 1581791839, 1556813543, 1949159520,
+    1702329235, 1703999609, 1474108894, 1581980947, 1927701565, 1411610483, 1807576197,
+    1566759496, 1510093544, 1578829479, 1504049378, 1415410578, 1538389310, 1466532660,
+    1436967675,
+];
+static CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV5_CLAMP_MIN: i32 = -128;
+const CONV5_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV5_OUT_LEN - 1) * CONV5_STRIDE + (CONV5_KERNEL - 1) * CONV5_DILATION <
+    CONV5_IN_LEN
+);
+const _: () = assert!(CONV5_READ_AT + CONV5_IN_LEN * CONV5_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV5_WRITE_AT + CONV5_OUT_LEN * CONV5_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv5: Conv1d 13x64 -> 11x64, k3 s1 d1, relu (ONNX node `sequential_1_1/conv1d_9_1/convolution`). Reads arena 0..832, writes 3029..3733.
+fn conv5(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV5_OUT_LEN {
+        let start = CONV5_READ_AT + position * CONV5_STRIDE * CONV5_IN_CHANNELS;
+        let mut row = [0i8; CONV5_OUT_CHANNELS];
+        let window = &arena[start..start + CONV5_KERNEL * CONV5_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV5_BIAS[c]
+                + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV5_MULTIPLIER[c],
+                CONV5_SHIFT[c],
+                CONV5_OUTPUT_ZERO_POINT,
+                CONV5_CLAMP_MIN,
+                CONV5_CLAMP_MAX,
+            );
+        }
+        let at = CONV5_WRITE_AT + position * CONV5_OUT_CHANNELS;
+        arena[at..at + CONV5_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const DENSE1_IN_FEATURES: usize = 704;
+const DENSE1_READ_AT: usize = 3029;
+const DENSE1_WRITE_AT: usize = 0;
+const DENSE1_OUT_CHANNELS: usize = 100;
+const DENSE1_ROW_LEN: usize = 704;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE1_WEIGHT_AT: usize = 35568;
+static DENSE1_WEIGHT: &[u8] = weights(
+    DENSE1_WEIGHT_AT,
+    DENSE1_OUT_CHANNELS * DENSE1_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
+    -54953, -110458, -175755, 41636, 176930, 72935, -10896, -104626, 9500, 149307, -417521, 146597,
+    -315505, 287456, -216567, 68116, 62448, -35491, -272112, 226231, -478963, 134340, 244096,
+    -172757, -35691, -208767, 230642, 281155, -145393, -182762, 174982, 144194, 92020, -104622,
+    -22080, -181378, -66884, -247089, 113247, -457827, 139296, 260431, 193347, -201936, -205662,
+    -300837, 59098, -113295, 182553, 149428, 504729, -104279, -83593, -195011, -85646, 60642, 20400,
+    54580, -119415, 24593, 140411, 170735, 27006, 337957, 25790, 149552, -334339, 173589, 218112,
+    -12948, -49293, 124644, -189865, -45864, 177707, 125482, 65524, 94085, 339435, 131870, -217515,
+    -131426, 120936, 168922, 51708, -459770, 55925, -56942, 92218, -194209, 249049, -163911, 8378,
+    82577, 174517, 172894, -280127, 26696, -118015, -49953,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
+    1509493325, 1166031801, 1237899073, 1104643807, 1642611926, 1381075290, 1579630046,
+    1712488121, 1462842743, 1263434899, 1144742730, 1511020158, 1106501442, 1468681203,
+    1171229710, 1918271505, 1589458150, 1398306622, 1121441624, 1510358932, 1269948432,
+    1573285994, 1413179941, 1617308552, 1324788562, 1220108847, 1559906787, 1422997422,
+    1703171776, 1883783045, 1485562859, 1528278424, 1614276510, 1447942869, 1536113745,
+    1499169776, 1437652704, 1353353870, 1335782441, 1106089836, 1331655374, 1533224627,
+    1566785360, 1618332448, 1258246570, 1116813231, 1427262862, 1434114310, 1457070198,
+    1324615384, 1490014849, 1111390551, 1424901530, 1157930454, 1656179200, 1568017808,
+    1491571936, 1936693840, 1530102012, 1406062846, 2068715993, 1361066467, 1380983295,
+    1706781774, 1259477311, 1797029461, 1284690587, 1507185293, 1536949287, 1281686238,
+    1524455699, 1547838463, 1404735272, 1734795112, 1957256340, 1593728426, 1105429274,
+    1520827017, 1285876848, 1489307720, 1158430072, 1487078026, 1224337963, 1453555040,
+    1309270234, 1206484764, 1971215684, 1551822322, 1461823875, 1107914372, 1415611740,
+    1302774912, 1286596022, 1140016557, 1783688286, 1310656514, 1568414999, 1168029706,
+    1507838742, 1128457525,
+];
+static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9,
+];
+const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE1_CLAMP_MIN: i32 = -128;
+const DENSE1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE1_ROW_LEN == DENSE1_IN_FEATURES);
+const _: () = assert!(
+    DENSE1_READ_AT + DENSE1_IN_FEATURES <= ARENA_BYTES && DENSE1_WRITE_AT +
+    DENSE1_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE1_WRITE_AT + DENSE1_OUT_CHANNELS <= DENSE1_READ_AT || DENSE1_READ_AT +
+    DENSE1_IN_FEATURES <= DENSE1_WRITE_AT
+);
+/// dense1: Dense 704 -> 100, relu (ONNX node `sequential_1_1/dense_4_1/MatMul`). Reads arena 3029..3733, writes 0..100.
+fn dense1(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE1_OUT_CHANNELS {
+        let acc = DENSE1_BIAS[c]
+            + dot_i8(
+                &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
+                &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
+            );
+        arena[DENSE1_WRITE_AT + c] = requantize(
+            acc,
+            DENSE1_MULTIPLIER[c],
+            DENSE1_SHIFT[c],
+            DENSE1_OUTPUT_ZERO_POINT,
+            DENSE1_CLAMP_MIN,
+            DENSE1_CLAMP_MAX,
+        );
+    }
+}
+const DENSE2_IN_FEATURES: usize = 100;
+const DENSE2_READ_AT: usize = 0;
+const DENSE2_WRITE_AT: usize = 3683;
+const DENSE2_OUT_CHANNELS: usize = 50;
+const DENSE2_ROW_LEN: usize = 100;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE2_WEIGHT_AT: usize = 105968;
+static DENSE2_WEIGHT: &[u8] = weights(
+    DENSE2_WEIGHT_AT,
+    DENSE2_OUT_CHANNELS * DENSE2_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
+    -26085, 15512, 71839, 77927, -5602, 57529, 222321, -45319, 26523, 41974, -35409, 89955, -12897,
+    43058, -59771, -52891, -26161, 94863, -81153, 33241, 460, -1514, 55507, 108024, -2589, -31759,
+    1106, -141100, -123430, 9351, 646, -95908, 91093, -47045, -81741, -64402, 45981, -86135, 10863,
+    28418, -153676, 69235, -96506, -64906, -116668, 48256, 152018, -5232, -17369, 3659,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
+    1953952589, 2023599961, 1946028152, 2069507743, 1956002826, 1987362632, 1077231860,
+    2084530306, 1152862293, 1105614687, 2073481251, 1895158103, 1976317535, 1984564374,
+    1200456931, 2067583740, 1963833284, 2012137604, 1968788660, 1142355706, 2039658932,
+    2006524668, 1973898419, 2014391047, 2063196636, 1962384014, 1078552258, 1991801049,
+    2018330247, 1241472528, 1976341140, 1996477860, 2057669616, 1961688628, 1963483759,
+    1995365360, 2028122682, 1949606830, 1977911806, 1971343539, 2050838180, 2001159656,
+    1981340939, 1167497357, 2017651135, 2146291507, 2008496321, 1114426427, 1997333494,
+    2063990839,
+];
+static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -8, -9, -8, -8, -9, -9, -9, -9, -8, -9, -9, -9, -9, -8, -9, -9, -9, -9,
+    -9, -9, -8, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -8,
+    -9, -9,
+];
+const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE2_CLAMP_MIN: i32 = -128;
+const DENSE2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE2_ROW_LEN == DENSE2_IN_FEATURES);
+const _: () = assert!(
+    DENSE2_READ_AT + DENSE2_IN_FEATURES <= ARENA_BYTES && DENSE2_WRITE_AT +
+    DENSE2_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE2_WRITE_AT + DENSE2_OUT_CHANNELS <= DENSE2_READ_AT || DENSE2_READ_AT +
+    DENSE2_IN_FEATURES <= DENSE2_WRITE_AT
+);
+/// dense2: Dense 100 -> 50, relu (ONNX node `sequential_1_1/dense_5_1/MatMul`). Reads arena 0..100, writes 3683..3733.
+fn dense2(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE2_OUT_CHANNELS {
+        let acc = DENSE2_BIAS[c]
+            + dot_i8(
+                &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
+                &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
+            );
+        arena[DENSE2_WRITE_AT + c] = requantize(
+            acc,
+            DENSE2_MULTIPLIER[c],
+            DENSE2_SHIFT[c],
+            DENSE2_OUTPUT_ZERO_POINT,
+            DENSE2_CLAMP_MIN,
+            DENSE2_CLAMP_MAX,
+        );
+    }
+}
+const DENSE3_IN_FEATURES: usize = 50;
+const DENSE3_READ_AT: usize = 3683;
+const DENSE3_WRITE_AT: usize = 0;
+const DENSE3_OUT_CHANNELS: usize = 10;
+const DENSE3_ROW_LEN: usize = 50;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE3_WEIGHT_AT: usize = 110968;
+static DENSE3_WEIGHT: &[u8] = weights(
+    DENSE3_WEIGHT_AT,
+    DENSE3_OUT_CHANNELS * DENSE3_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
+    -7370, -467, -123956, -26979, 92290, 3862, -41468, -3836, 68355, 111146,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
+    1404189595, 1397905551, 1401355530, 1472711526, 1380999489, 1468911561, 1484194827,
+    1460174993, 1393325481, 1469056898,
+];
+static DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+];
+const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE3_CLAMP_MIN: i32 = -128;
+const DENSE3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE3_ROW_LEN == DENSE3_IN_FEATURES);
+const _: () = assert!(
+    DENSE3_READ_AT + DENSE3_IN_FEATURES <= ARENA_BYTES && DENSE3_WRITE_AT +
+    DENSE3_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE3_WRITE_AT + DENSE3_OUT_CHANNELS <= DENSE3_READ_AT || DENSE3_READ_AT +
+    DENSE3_IN_FEATURES <= DENSE3_WRITE_AT
+);
+/// dense3: Dense 50 -> 10, relu (ONNX node `sequential_1_1/dense_6_1/MatMul`). Reads arena 3683..3733, writes 0..10.
+fn dense3(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE3_OUT_CHANNELS {
+        let acc = DENSE3_BIAS[c]
+            + dot_i8(
+                &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
+                &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
+            );
+        arena[DENSE3_WRITE_AT + c] = requantize(
+            acc,
+            DENSE3_MULTIPLIER[c],
+            DENSE3_SHIFT[c],
+            DENSE3_OUTPUT_ZERO_POINT,
+            DENSE3_CLAMP_MIN,
+            DENSE3_CLAMP_MAX,
+        );
+    }
+}
+const DENSE4_IN_FEATURES: usize = 10;
+const DENSE4_READ_AT: usize = 0;
+const DENSE4_WRITE_AT: usize = 3731;
+const DENSE4_OUT_CHANNELS: usize = 2;
+const DENSE4_ROW_LEN: usize = 10;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE4_WEIGHT_AT: usize = 111468;
+static DENSE4_WEIGHT: &[u8] = weights(
+    DENSE4_WEIGHT_AT,
+    DENSE4_OUT_CHANNELS * DENSE4_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [-27025, 36761];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1776217064, 1709732883];
+static DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+const DENSE4_OUTPUT_ZERO_POINT: i32 = -88;
+/// Output clamp: int8's range.
+const DENSE4_CLAMP_MIN: i32 = -128;
+const DENSE4_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE4_ROW_LEN == DENSE4_IN_FEATURES);
+const _: () = assert!(
+    DENSE4_READ_AT + DENSE4_IN_FEATURES <= ARENA_BYTES && DENSE4_WRITE_AT +
+    DENSE4_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE4_WRITE_AT + DENSE4_OUT_CHANNELS <= DENSE4_READ_AT || DENSE4_READ_AT +
+    DENSE4_IN_FEATURES <= DENSE4_WRITE_AT
+);
+/// dense4: Dense 10 -> 2, tanh (ONNX node `sequential_1_1/dense_7_1/MatMul`). Reads arena 0..10, writes 3731..3733.
+fn dense4(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE4_OUT_CHANNELS {
+        let acc = DENSE4_BIAS[c]
+            + dot_i8(
+                &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES],
+                &DENSE4_WEIGHT[c * DENSE4_ROW_LEN..][..DENSE4_ROW_LEN],
+            );
+        arena[DENSE4_WRITE_AT + c] = requantize(
+            acc,
+            DENSE4_MULTIPLIER[c],
+            DENSE4_SHIFT[c],
+            DENSE4_OUTPUT_ZERO_POINT,
+            DENSE4_CLAMP_MIN,
+            DENSE4_CLAMP_MAX,
+        );
+    }
+}
+/// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
+/// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
+/// single i32 running sum of i32 products does not (integer sums are exact in any order).
+const DOT_I8_LANES: usize = 32;
+/// Integer dot product of int8 `x` with int8 weights `w` (stored as bytes): products summed in
+/// i32 (no overflow: |x w| <= 2^14 and rows are far shorter than 2^31 / 2^14).
+#[inline(always)]
+fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
+    let mut lanes = [0i32; DOT_I8_LANES];
+    let x_chunks = x.chunks_exact(DOT_I8_LANES);
+    let w_chunks = w.chunks_exact(DOT_I8_LANES);
+    let tail: i32 = x_chunks
+        .remainder()
+        .iter()
+        .zip(w_chunks.remainder())
+        .map(|(&a, &b)| a as i32 * b as i8 as i32)
+        .sum();
+    for (xs, ws) in x_chunks.zip(w_chunks) {
+        for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
+            *lane += (a as i16 * b as i8 as i16) as i32;
+        }
+    }
+    lanes.iter().sum::<i32>() + tail
+}
+/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+#[inline(always)]
+fn requantize(
+    acc: i32,
+    multiplier: i32,
+    shift: i32,
+    zero_point: i32,
+    min: i32,
+    max: i32,
+) -> i8 {
+    let left = if shift > 0 { shift } else { 0 };
+    let right = if shift > 0 { 0 } else { -shift };
+    let scaled = rounding_divide_by_pot(
+        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
+        right,
+    );
+    let y = scaled + zero_point;
+    (if y < min { min } else if y > max { max } else { y }) as i8
+}
+/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
+/// saturates i32::MIN^2.
+#[inline(always)]
+fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
+    if a == i32::MIN && b == i32::MIN {
+        return i32::MAX;
+    }
+    let product = a as i64 * b as i64;
+    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
+    ((product + nudge) / (1i64 << 31)) as i32
+}
+/// x / 2^exponent rounded to nearest, ties away from zero.
+#[inline(always)]
+fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
+    let mask = ((1i64 << exponent) - 1) as i32;
+    let remainder = x & mask;
+    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
+    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+}
+/// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
+/// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
+fn round_half_away_from_zero(v: f32) -> i32 {
+    let truncated = v as i32;
+    let fraction = v - truncated as f32;
+    if fraction >= 0.5 {
+        truncated.saturating_add(1)
+    } else if fraction <= -0.5 {
+        truncated.saturating_sub(1)
+    } else {
+        truncated
+    }
+}
+/// Beyond this |x|, tanh(x) rounds to +-1 in f32 (1 - tanh(9) = 3e-8 < half an ulp of 1).
+const TANH_SATURATION: f32 = 9.0;
+/// tanh(x) = 1 - 2 / (exp(2x) + 1) for x >= 0, odd symmetry otherwise. Absolute error below
+/// 3e-7 over all finite inputs (the compiler's tests sweep it against std's tanh).
+pub fn tanh(x: f32) -> f32 {
+    let magnitude = if x < 0.0 { -x } else { x };
+    let t = if magnitude >= TANH_SATURATION {
+        1.0
+    } else {
+        1.0 - 2.0 / (exp(2.0 * magnitude) + 1.0)
+    };
+    if x < 0.0 { -t } else { t }
+}
+const LOG2_E: f32 = core::f32::consts::LOG2_E;
+/// ln 2 split in a high part exact in f32 and a low correction (Cody-Waite reduction).
+const LN_2_HIGH: f32 = 0.693_145_75;
+const LN_2_LOW: f32 = 1.428_606_8e-6;
+/// Taylor coefficients 1/n! of exp on the reduced range |r| <= ln(2)/2.
+const EXP_TAYLOR: [f32; 7] = [
+    1.0, 1.0, 0.5,
+    1.0 / 6.0,
+    1.0 / 24.0,
+    1.0 / 120.0,
+    1.0 / 720.0,
+];
+/// f32 exponent bias and mantissa width, to build 2^k from its bits.
+const F32_EXPONENT_BIAS: i32 = 127;
+const F32_MANTISSA_BITS: u32 = 23;
+/// exp(x) for 0 <= x <= 2 * TANH_SATURATION: x = k ln 2 + r, exp(r) by a degree-6 Taylor
+/// polynomial (relative error below 2e-7 for |r| <= 0.35), times 2^k built from bits.
+fn exp(x: f32) -> f32 {
+    let k = (x * LOG2_E + 0.5) as i32;
+    let r = (x - k as f32 * LN_2_HIGH) - k as f32 * LN_2_LOW;
+    let mut polynomial = 0.0f32;
+    for coefficient in EXP_TAYLOR.iter().rev() {
+        polynomial = polynomial * r + coefficient;
+    }
+    let scale = f32::from_bits(((k + F32_EXPONENT_BIAS) as u32) << F32_MANTISSA_BITS);
+    polynomial * scale
+}

@@ -1,0 +1,942 @@
+//! tinylidarnet_s.onnx compiled to int8 by tinylidar-compile 0.1.0: do not edit by hand.
+//!
+//! - Source model: `tinylidarnet_s.onnx`, sha256 `7df74e30a549edd794bf3e4395d1f600ea3c264e09a5db266e44c22ae2285d61`
+//! - Input: 271 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
+//! - Parameters: 54,286; multiply-accumulates per inference: 240,752
+//! - RAM: 1,855 B of scratch (the caller's [`Scratch`]) + 1084 B input + 8 B output (f32), + a 64 B row buffer on the stack
+//! - Flash: 58,664 B of constants plus code; the weight matrices (53,888 B) are in `tinylidarnet_s_int8.weights.bin` (sha256 `9847ba410ff7beafb7dae38ffc246a71592f36ca0385868b05c6eb4ca4583306`), next to this file
+//! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
+//! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 8.630887e-3, zero point -87, then tanh in f32
+//!
+//! Scheme: TensorFlow Lite int8. Weights symmetric per output channel in [-127, 127]; activations
+//! asymmetric per tensor; int32 bias at scale s_in * s_w[c] with the input zero point folded in, so
+//! `acc = bias[c] + sum(x * w)` over raw int8 values. Requantization, gemmlowp's rounding:
+//! `y = clamp(zero_point + rounding_divide_by_pot(saturating_rounding_doubling_high_mul(acc << max(shift, 0),
+//! multiplier[c]), max(-shift, 0)))`, where the high multiply rounds to nearest with ties toward +infinity
+//! (`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the
+//! division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.
+//!
+//! Layers:
+//!
+//! | layer | op | input | output | params | MACs | flash B | output scale | zero point | reads | writes | in place |
+//! |---|---|---|---|---|---|---|---|---|---|---|---|
+//! | conv1 | Conv1d k10 s4 relu | 271x1 | 66x24 | 264 | 15840 | 528 | 3.250337e-2 | -128 | 0..271 | 271..1855 | no |
+//! | conv2 | Conv1d k8 s4 relu | 66x24 | 15x36 | 6948 | 103680 | 7344 | 2.5903577e-2 | -128 | 271..1855 | 271..811 | yes |
+//! | conv3 | Conv1d k4 s2 relu | 15x36 | 6x48 | 6960 | 41472 | 7488 | 2.5078807e-2 | -128 | 271..811 | 1567..1855 | no |
+//! | conv4 | Conv1d k3 s1 relu | 6x48 | 4x64 | 9280 | 36864 | 9984 | 1.1162882e-2 | -128 | 1567..1855 | 0..256 | no |
+//! | conv5 | Conv1d k3 s1 relu | 4x64 | 2x64 | 12352 | 24576 | 13056 | 1.0236507e-2 | -128 | 0..256 | 1727..1855 | no |
+//! | dense1 | Dense relu | 128 | 100 | 12900 | 12800 | 14000 | 7.859494e-3 | -128 | 1727..1855 | 0..100 | no |
+//! | dense2 | Dense relu | 100 | 50 | 5050 | 5000 | 5600 | 4.987502e-3 | -128 | 0..100 | 1805..1855 | no |
+//! | dense3 | Dense relu | 50 | 10 | 510 | 500 | 620 | 5.1530953e-3 | -128 | 1805..1855 | 0..10 | no |
+//! | dense4 | Dense tanh | 10 | 2 | 22 | 20 | 44 | 8.630887e-3 | -87 | 0..10 | 1853..1855 | no |
+//!
+//! Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]
+//! the caller owns (a `static` cell on an MCU keeps it off a small stack).
+#![forbid(unsafe_code)]
+#![allow(
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::approx_constant
+)]
+/// File name of the ONNX model this module was compiled from.
+pub const SOURCE_MODEL: &str = "tinylidarnet_s.onnx";
+/// sha256 of the ONNX model's bytes.
+pub const SOURCE_SHA256: &str = "7df74e30a549edd794bf3e4395d1f600ea3c264e09a5db266e44c22ae2285d61";
+/// Scan positions the model takes.
+pub const INPUT_LEN: usize = 271;
+/// Values per scan position (1 for a plain range scan).
+pub const INPUT_CHANNELS: usize = 1;
+/// Values [`predict`] returns.
+pub const OUTPUT_LEN: usize = 2;
+/// Trainable parameters of the (float) model.
+pub const PARAMS: usize = 54286;
+/// Multiply-accumulates per inference.
+pub const MACS: usize = 240752;
+/// Bytes of weights, biases and requantization constants in flash.
+pub const WEIGHT_BYTES: usize = 58664;
+/// Bytes of [`Scratch`], the only RAM the model needs besides its input and output.
+pub const SCRATCH_BYTES: usize = core::mem::size_of::<Scratch>();
+/// Bytes of the activation arena ([`Scratch`]).
+pub const ARENA_BYTES: usize = 1855;
+/// The input quantization: `q = round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT`.
+pub const INPUT_QUANT_SCALE: f32 = 0.039215688;
+pub const INPUT_ZERO_POINT: i32 = -128;
+/// The int8 output's real value is `OUTPUT_QUANT_SCALE * (q - OUTPUT_ZERO_POINT)` (before tanh).
+pub const OUTPUT_QUANT_SCALE: f32 = 0.008630887;
+pub const OUTPUT_ZERO_POINT: i32 = -87;
+/// Where the quantized input and the int8 outputs live in the arena.
+const INPUT_AT: usize = 0;
+const OUTPUT_AT: usize = 1853;
+const _: () = assert!(INPUT_AT + INPUT_LEN * INPUT_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(OUTPUT_AT + OUTPUT_LEN <= ARENA_BYTES);
+/// Limits of an int8 value, as i32 for clamping.
+const INT8_MIN: i32 = i8::MIN as i32;
+const INT8_MAX: i32 = i8::MAX as i32;
+/// Q15 value of 1.0 in [`output_q15`].
+pub const Q15_ONE: i32 = 32767;
+/// tanh of every int8 output code in Q15 (`TANH_Q15[q + 128] = round(32767 tanh(dequantized q))`):
+/// the FPU-free output stage.
+static TANH_Q15: [i16; 256] = [
+    -11134, -10883, -10631, -10377, -10122, -9866, -9608, -9349, -9088, -8827, -8564, -8300, -8034,
+    -7768, -7501, -7232, -6962, -6692, -6420, -6148, -5875, -5601, -5326, -5050, -4774, -4496,
+    -4219, -3940, -3661, -3382, -3102, -2821, -2540, -2259, -1977, -1695, -1413, -1131, -848, -566,
+    -283, 0, 283, 566, 848, 1131, 1413, 1695, 1977, 2259, 2540, 2821, 3102, 3382, 3661, 3940, 4219,
+    4496, 4774, 5050, 5326, 5601, 5875, 6148, 6420, 6692, 6962, 7232, 7501, 7768, 8034, 8300, 8564,
+    8827, 9088, 9349, 9608, 9866, 10122, 10377, 10631, 10883, 11134, 11384, 11632, 11878, 12123,
+    12366, 12608, 12848, 13087, 13323, 13559, 13792, 14024, 14254, 14483, 14709, 14934, 15157,
+    15379, 15598, 15816, 16032, 16246, 16459, 16669, 16878, 17085, 17290, 17493, 17694, 17894,
+    18091, 18287, 18481, 18673, 18863, 19051, 19237, 19421, 19604, 19785, 19963, 20140, 20315,
+    20488, 20660, 20829, 20997, 21163, 21327, 21489, 21649, 21807, 21964, 22119, 22272, 22423,
+    22573, 22720, 22866, 23011, 23153, 23294, 23433, 23570, 23706, 23840, 23972, 24103, 24232,
+    24359, 24485, 24609, 24731, 24852, 24971, 25089, 25205, 25320, 25433, 25545, 25655, 25764,
+    25871, 25977, 26081, 26184, 26286, 26386, 26485, 26582, 26678, 26773, 26866, 26958, 27049,
+    27138, 27226, 27313, 27399, 27483, 27567, 27649, 27730, 27809, 27888, 27965, 28041, 28117,
+    28191, 28264, 28335, 28406, 28476, 28545, 28612, 28679, 28745, 28809, 28873, 28936, 28998,
+    29058, 29118, 29177, 29236, 29293, 29349, 29405, 29459, 29513, 29566, 29618, 29669, 29720,
+    29770, 29819, 29867, 29914, 29961, 30007, 30052, 30097, 30141, 30184, 30227, 30268, 30310,
+    30350, 30390, 30429, 30468, 30506, 30543, 30580, 30616, 30652, 30687, 30721, 30755, 30789,
+    30821, 30854, 30886, 30917, 30948, 30978, 31008, 31037, 31066, 31094, 31122, 31150, 31177,
+];
+/// Beams of the scan the model takes. From the model's metadata (`tinylidar.scan.beams`).
+pub const SCAN_BEAMS: usize = 271;
+/// The model takes every n-th beam of a 1081-beam Hokuyo UST-10LX scan. From the model's metadata (`tinylidar.scan.decimation`).
+pub const SCAN_DECIMATION: usize = 4;
+/// Angle of the first beam. From the model's metadata (`tinylidar.scan.angle_min_rad`).
+pub const SCAN_ANGLE_MIN_RAD: f32 = -2.3561945;
+/// Angle between the model's beams. From the model's metadata (`tinylidar.scan.angle_increment_rad`).
+pub const SCAN_ANGLE_INCREMENT_RAD: f32 = 0.017453292;
+/// Ranges are clipped to this before the model sees them. From the model's metadata (`tinylidar.scan.range_max_m`).
+pub const SCAN_RANGE_MAX_M: f32 = 10.0;
+/// The model's input is range (m) times this. From the model's metadata (`tinylidar.input.scale`).
+pub const INPUT_SCALE: f32 = 1.0;
+/// steering (rad) = STEERING_OFFSET_RAD + STEERING_SCALE_RAD * output[0]. From the model's metadata (`tinylidar.output.steering.offset`).
+pub const STEERING_OFFSET_RAD: f32 = 0.0;
+/// See [`STEERING_OFFSET_RAD`]. From the model's metadata (`tinylidar.output.steering.scale`).
+pub const STEERING_SCALE_RAD: f32 = 1.0;
+/// speed (m/s) = SPEED_OFFSET_MPS + SPEED_SCALE_MPS * output[1]. From the model's metadata (`tinylidar.output.speed.offset`).
+pub const SPEED_OFFSET_MPS: f32 = 0.0;
+/// See [`SPEED_OFFSET_MPS`]. From the model's metadata (`tinylidar.output.speed.scale`).
+pub const SPEED_SCALE_MPS: f32 = 8.0;
+/// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
+pub const WEIGHTS_FILE: &str = "tinylidarnet_s_int8.weights.bin";
+/// sha256 of [`WEIGHTS_FILE`]'s bytes.
+pub const WEIGHTS_SHA256: &str = "9847ba410ff7beafb7dae38ffc246a71592f36ca0385868b05c6eb4ca4583306";
+/// Bytes of [`WEIGHTS_FILE`].
+pub const WEIGHTS_LEN: usize = 53888;
+/// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
+/// flash. A file of another length does not compile.
+static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!("tinylidarnet_s_int8.weights.bin");
+/// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
+const fn weights(at: usize, len: usize) -> &'static [u8] {
+    WEIGHTS.split_at(at).1.split_at(len).0
+}
+/// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
+/// fixed at compile time (see the layer table above).
+pub struct Scratch {
+    arena: [i8; ARENA_BYTES],
+}
+impl Scratch {
+    /// Zeroed scratch; `const` so it can live in a `static`.
+    pub const fn new() -> Self {
+        Scratch { arena: [0; ARENA_BYTES] }
+    }
+}
+impl Default for Scratch {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+/// Runs the model on one scan (`[position][channel]` ranges, as the float model takes them)
+/// and returns its [`OUTPUT_LEN`] outputs. Float is used only to quantize the input and to
+/// dequantize the outputs.
+pub fn predict(
+    scan: &[f32; INPUT_LEN * INPUT_CHANNELS],
+    scratch: &mut Scratch,
+) -> [f32; OUTPUT_LEN] {
+    for (q, &x) in scratch
+        .arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS]
+        .iter_mut()
+        .zip(scan)
+    {
+        *q = quantize_input(x);
+    }
+    let raw = run(&mut scratch.arena);
+    let mut out = [0.0f32; OUTPUT_LEN];
+    for (y, &q) in out.iter_mut().zip(&raw) {
+        *y = tanh(dequantize_output(q));
+    }
+    out
+}
+/// Runs the model on an already-quantized scan (see [`quantize_input`]) and returns the raw
+/// int8 outputs (before the output activation): integer arithmetic only.
+pub fn predict_quantized(
+    scan: &[i8; INPUT_LEN * INPUT_CHANNELS],
+    scratch: &mut Scratch,
+) -> [i8; OUTPUT_LEN] {
+    scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].copy_from_slice(scan);
+    run(&mut scratch.arena)
+}
+/// `clamp(round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT, -128, 127)`, rounding half away
+/// from zero; NaN becomes the code of 0.0.
+pub fn quantize_input(x: f32) -> i8 {
+    let q = round_half_away_from_zero(x / INPUT_QUANT_SCALE)
+        .saturating_add(INPUT_ZERO_POINT);
+    q.clamp(INT8_MIN, INT8_MAX) as i8
+}
+/// The real value of an int8 output code (before the output activation).
+pub fn dequantize_output(q: i8) -> f32 {
+    OUTPUT_QUANT_SCALE * (q as i32 - OUTPUT_ZERO_POINT) as f32
+}
+/// tanh of [`predict_quantized`]'s outputs in Q15 (`Q15_ONE` = 1.0), by table lookup:
+/// no floating point at all.
+pub fn output_q15(raw: &[i8; OUTPUT_LEN]) -> [i16; OUTPUT_LEN] {
+    let mut out = [0i16; OUTPUT_LEN];
+    for (y, &q) in out.iter_mut().zip(raw) {
+        *y = TANH_Q15[(q as i32 - INT8_MIN) as usize];
+    }
+    out
+}
+/// The layers in order, on the arena; returns the int8 outputs.
+fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
+    conv1(arena);
+    conv2(arena);
+    conv3(arena);
+    conv4(arena);
+    conv5(arena);
+    dense1(arena);
+    dense2(arena);
+    dense3(arena);
+    dense4(arena);
+    let mut raw = [0i8; OUTPUT_LEN];
+    raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]);
+    raw
+}
+const CONV1_IN_LEN: usize = 271;
+const CONV1_IN_CHANNELS: usize = 1;
+const CONV1_OUT_LEN: usize = 66;
+const CONV1_KERNEL: usize = 10;
+const CONV1_STRIDE: usize = 4;
+const CONV1_DILATION: usize = 1;
+const CONV1_READ_AT: usize = 0;
+const CONV1_WRITE_AT: usize = 271;
+const CONV1_OUT_CHANNELS: usize = 24;
+const CONV1_ROW_LEN: usize = 10;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV1_WEIGHT_AT: usize = 0;
+static CONV1_WEIGHT: &[u8] = weights(
+    CONV1_WEIGHT_AT,
+    CONV1_OUT_CHANNELS * CONV1_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
+    -1663, 7713, 84744, 30304, 14484, -75661, 30710, 10294, 23421, -3435, 45525, -36, 6492, 28279,
+    41298, 45353, 29392, 953, 10195, 13227, -45832, -13910, -5690, 10446,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
+    1573811964, 1479916264, 1660613608, 1603917686, 1547788226, 1349388020, 1583235802,
+    1635710594, 1203931542, 1480036258, 1479544697, 1674453780, 1601934915, 1689017628,
+    1522429634, 1647925355, 1509897976, 1629717649, 1588263538, 1607845856, 1638144311,
+    1297747168, 1598134462, 1233955878,
+];
+static CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV1_CLAMP_MIN: i32 = -128;
+const CONV1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
+    CONV1_IN_LEN
+);
+const _: () = assert!(CONV1_READ_AT + CONV1_IN_LEN * CONV1_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv1: Conv1d 271x1 -> 66x24, k10 s4 d1, relu (ONNX node `sequential_2_1/conv1d_10_1/convolution`). Reads arena 0..271, writes 271..1855.
+fn conv1(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV1_OUT_LEN {
+        let start = CONV1_READ_AT + position * CONV1_STRIDE * CONV1_IN_CHANNELS;
+        let mut row = [0i8; CONV1_OUT_CHANNELS];
+        let window = &arena[start..start + CONV1_KERNEL * CONV1_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV1_BIAS[c]
+                + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV1_MULTIPLIER[c],
+                CONV1_SHIFT[c],
+                CONV1_OUTPUT_ZERO_POINT,
+                CONV1_CLAMP_MIN,
+                CONV1_CLAMP_MAX,
+            );
+        }
+        let at = CONV1_WRITE_AT + position * CONV1_OUT_CHANNELS;
+        arena[at..at + CONV1_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV2_IN_LEN: usize = 66;
+const CONV2_IN_CHANNELS: usize = 24;
+const CONV2_OUT_LEN: usize = 15;
+const CONV2_KERNEL: usize = 8;
+const CONV2_STRIDE: usize = 4;
+const CONV2_DILATION: usize = 1;
+const CONV2_READ_AT: usize = 271;
+const CONV2_WRITE_AT: usize = 271;
+const CONV2_OUT_CHANNELS: usize = 36;
+const CONV2_ROW_LEN: usize = 192;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV2_WEIGHT_AT: usize = 240;
+static CONV2_WEIGHT: &[u8] = weights(
+    CONV2_WEIGHT_AT,
+    CONV2_OUT_CHANNELS * CONV2_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
+    232374, 158588, 90820, 247905, 26408, -104344, -323408, -47256, 125061, 19498, 92128, -11568,
+    212676, 79247, 253254, -38447, -20970, -130771, -91497, 1183, 90904, 113343, 242352, 137091,
+    120684, -170135, 146247, 69410, 7393, 85379, 93653, 58548, 221450, 33468, 16837, -147620,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
+    1479967379, 1599923196, 1587188091, 1683216219, 1524680861, 1214540082, 1212005058,
+    1261947834, 1714954000, 1646020674, 1756373325, 1546422940, 1453667286, 1550253541,
+    1452347857, 1611209257, 1525013650, 1276497616, 1412683541, 1614150870, 1319244563,
+    1769382595, 1253906863, 1444499379, 2141413854, 1320305406, 1367074645, 1407191245,
+    1406344658, 1515409359, 1254309036, 1333593579, 1599973789, 1497726595, 1331583357,
+    1716259777,
+];
+static CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV2_CLAMP_MIN: i32 = -128;
+const CONV2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV2_OUT_LEN - 1) * CONV2_STRIDE + (CONV2_KERNEL - 1) * CONV2_DILATION <
+    CONV2_IN_LEN
+);
+const _: () = assert!(CONV2_READ_AT + CONV2_IN_LEN * CONV2_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV2_WRITE_AT + CONV2_OUT_LEN * CONV2_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(CONV2_OUT_CHANNELS <= CONV2_STRIDE * CONV2_IN_CHANNELS);
+/// conv2: Conv1d 66x24 -> 15x36, k8 s4 d1, relu (ONNX node `sequential_2_1/conv1d_11_1/convolution`). Reads arena 271..1855, writes 271..811; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels).
+fn conv2(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV2_OUT_LEN {
+        let start = CONV2_READ_AT + position * CONV2_STRIDE * CONV2_IN_CHANNELS;
+        let mut row = [0i8; CONV2_OUT_CHANNELS];
+        let window = &arena[start..start + CONV2_KERNEL * CONV2_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV2_BIAS[c]
+                + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV2_MULTIPLIER[c],
+                CONV2_SHIFT[c],
+                CONV2_OUTPUT_ZERO_POINT,
+                CONV2_CLAMP_MIN,
+                CONV2_CLAMP_MAX,
+            );
+        }
+        let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
+        arena[at..at + CONV2_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV3_IN_LEN: usize = 15;
+const CONV3_IN_CHANNELS: usize = 36;
+const CONV3_OUT_LEN: usize = 6;
+const CONV3_KERNEL: usize = 4;
+const CONV3_STRIDE: usize = 2;
+const CONV3_DILATION: usize = 1;
+const CONV3_READ_AT: usize = 271;
+const CONV3_WRITE_AT: usize = 1567;
+const CONV3_OUT_CHANNELS: usize = 48;
+const CONV3_ROW_LEN: usize = 144;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV3_WEIGHT_AT: usize = 7152;
+static CONV3_WEIGHT: &[u8] = weights(
+    CONV3_WEIGHT_AT,
+    CONV3_OUT_CHANNELS * CONV3_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
+    -66292, -154670, -122305, -20648, -980, -82404, 130076, -91396, -11563, 121863, -99020, 45663,
+    49917, -36999, -69991, 66639, -43050, -133351, -194395, -104919, 36164, -7638, -76227, -146601,
+    -220371, 223527, -165270, -41651, -39919, 18216, 10167, 225982, -201813, 1025, 34713, -10366,
+    -72850, -1902, 85743, 5729, -133277, -75783, 43688, -100393, 28982, -47374, -5854, 16030,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
+    1408972537, 1500317704, 1297573297, 1283302862, 1298201954, 1379737700, 1336416464,
+    1224271430, 1412831337, 1313877776, 1195319256, 1425627371, 1280883692, 1481611903,
+    1518997723, 1243296516, 1311575611, 1605802285, 1401767381, 1280564142, 1342511060,
+    1345609391, 1492485478, 1450240824, 1187714695, 1357808895, 1361547781, 1281491327,
+    1231742327, 1198517009, 1319601260, 1247588699, 1578632429, 1352437882, 1272918728,
+    1478756970, 1402556275, 1232586353, 1380647698, 1329497277, 1225762092, 1386491361,
+    1515554061, 1473258507, 1740471200, 1243879296, 1469100648, 1545318001,
+];
+static CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV3_CLAMP_MIN: i32 = -128;
+const CONV3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV3_OUT_LEN - 1) * CONV3_STRIDE + (CONV3_KERNEL - 1) * CONV3_DILATION <
+    CONV3_IN_LEN
+);
+const _: () = assert!(CONV3_READ_AT + CONV3_IN_LEN * CONV3_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV3_WRITE_AT + CONV3_OUT_LEN * CONV3_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv3: Conv1d 15x36 -> 6x48, k4 s2 d1, relu (ONNX node `sequential_2_1/conv1d_12_1/convolution`). Reads arena 271..811, writes 1567..1855.
+fn conv3(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV3_OUT_LEN {
+        let start = CONV3_READ_AT + position * CONV3_STRIDE * CONV3_IN_CHANNELS;
+        let mut row = [0i8; CONV3_OUT_CHANNELS];
+        let window = &arena[start..start + CONV3_KERNEL * CONV3_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV3_BIAS[c]
+                + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV3_MULTIPLIER[c],
+                CONV3_SHIFT[c],
+                CONV3_OUTPUT_ZERO_POINT,
+                CONV3_CLAMP_MIN,
+                CONV3_CLAMP_MAX,
+            );
+        }
+        let at = CONV3_WRITE_AT + position * CONV3_OUT_CHANNELS;
+        arena[at..at + CONV3_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV4_IN_LEN: usize = 6;
+const CONV4_IN_CHANNELS: usize = 48;
+const CONV4_OUT_LEN: usize = 4;
+const CONV4_KERNEL: usize = 3;
+const CONV4_STRIDE: usize = 1;
+const CONV4_DILATION: usize = 1;
+const CONV4_READ_AT: usize = 1567;
+const CONV4_WRITE_AT: usize = 0;
+const CONV4_OUT_CHANNELS: usize = 64;
+const CONV4_ROW_LEN: usize = 144;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV4_WEIGHT_AT: usize = 14064;
+static CONV4_WEIGHT: &[u8] = weights(
+    CONV4_WEIGHT_AT,
+    CONV4_OUT_CHANNELS * CONV4_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
+    -16637, -91657, 72652, -49074, 73047, -94717, -72125, 185033, 69405, -24239, -14494, -58649,
+    -124092, 134038, 121874, -23568, 15052, -16019, -19419, -265009, 9392, -83871, 110641, -15444,
+    32638, 118649, 77485, 36028, -54376, 99257, 136732, 55156, 12990, 97340, 1892, 71924, 165879,
+    -48108, 6477, 71645, -272983, -181295, -48323, -20695, 128340, -129535, 3243, 136141, -83895,
+    -8771, 159428, 170394, -9046, 119642, 208433, 151330, -127123, 96389, 20042, 20064, 15903,
+    64235, 7517, -137495,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
+    1482647136, 1318023385, 1750878034, 1766102458, 1544024782, 1470565112, 1433159563,
+    1381342115, 1529363129, 1457466966, 1320910711, 1538086647, 1544744565, 1303805306,
+    1632180758, 1380467046, 1387147825, 1474310541, 1546901469, 1295636362, 1289169390,
+    1346547540, 1641195151, 1321414674, 1392864676, 1680297638, 1473439497, 1381004079,
+    1474269706, 1429395011, 1596142308, 1399101594, 1291717529, 1462531469, 1688435237,
+    1404819452, 1392239072, 1407411877, 1752749814, 1560567849, 1270757131, 1291818178,
+    1299953332, 1411794845, 1513228265, 1371278242, 1353042694, 1486966695, 1540924512,
+    1477949713, 1514144169, 1371324541, 1442350811, 1533318195, 1438488773, 1445949293,
+    1288005027, 1416962872, 1422082445, 1281766815, 1431393752, 1338284706, 1547763166,
+    1283496392,
+];
+static CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+];
+const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV4_CLAMP_MIN: i32 = -128;
+const CONV4_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV4_OUT_LEN - 1) * CONV4_STRIDE + (CONV4_KERNEL - 1) * CONV4_DILATION <
+    CONV4_IN_LEN
+);
+const _: () = assert!(CONV4_READ_AT + CONV4_IN_LEN * CONV4_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV4_WRITE_AT + CONV4_OUT_LEN * CONV4_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv4: Conv1d 6x48 -> 4x64, k3 s1 d1, relu (ONNX node `sequential_2_1/conv1d_13_1/convolution`). Reads arena 1567..1855, writes 0..256.
+fn conv4(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV4_OUT_LEN {
+        let start = CONV4_READ_AT + position * CONV4_STRIDE * CONV4_IN_CHANNELS;
+        let mut row = [0i8; CONV4_OUT_CHANNELS];
+        let window = &arena[start..start + CONV4_KERNEL * CONV4_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV4_BIAS[c]
+                + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV4_MULTIPLIER[c],
+                CONV4_SHIFT[c],
+                CONV4_OUTPUT_ZERO_POINT,
+                CONV4_CLAMP_MIN,
+                CONV4_CLAMP_MAX,
+            );
+        }
+        let at = CONV4_WRITE_AT + position * CONV4_OUT_CHANNELS;
+        arena[at..at + CONV4_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV5_IN_LEN: usize = 4;
+const CONV5_IN_CHANNELS: usize = 64;
+const CONV5_OUT_LEN: usize = 2;
+const CONV5_KERNEL: usize = 3;
+const CONV5_STRIDE: usize = 1;
+const CONV5_DILATION: usize = 1;
+const CONV5_READ_AT: usize = 0;
+const CONV5_WRITE_AT: usize = 1727;
+const CONV5_OUT_CHANNELS: usize = 64;
+const CONV5_ROW_LEN: usize = 192;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV5_WEIGHT_AT: usize = 23280;
+static CONV5_WEIGHT: &[u8] = weights(
+    CONV5_WEIGHT_AT,
+    CONV5_OUT_CHANNELS * CONV5_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
+    -122147, 53181, 2420, 15173, 15023, -201264, -266441, -171003, -87419, -28987, -12755, 15725,
+    52799, 43277, -129450, -17722, -21066, -177155, 108254, -86757, -80880, -16029, -70321, -5114,
+    134395, 39804, 237177, 6, 265, 35693, 74223, -27625, -161587, -35150, -201963, 309271, -111086,
+    545, 118314, -229546, -164771, 84123, -82034, -24134, -70031, -110269, -132556, 82944, 125630,
+    75330, -15678, -240661, 41341, -90843, 45891, 176351, 117845, 21943, -2211, 182146, 2227,
+    -84907, -37994, -27031,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
+    1311352347, 1316119547, 1273892986, 1413470336, 1399765597, 1166967597, 1165566735,
+    1210370848, 1373224467, 1478389288, 1566443947, 1290473846, 1231569275, 1217598768,
+    1344641089, 1319243429, 1750469611, 1175776859, 1576400168, 1269052086, 1179759878,
+    1207591598, 1354553900, 1289310556, 1330382482, 1204051618, 1347311184, 1302570024,
+    1221337655, 1410807918, 1632149033, 1253716032, 1178508651, 1224258582, 1504464627,
+    1235569602, 1174165506, 1217110504, 1422534060, 1177183444, 1276042434, 1336988556,
+    1177132077, 1238419900, 1447463976, 1195695444, 1319650454, 1250505330, 1418076736,
+    1443952610, 1247540434, 1170813126, 1670135043, 1182239163, 1727615583, 1536095673,
+    1651613412, 1495236892, 1243098882, 1281512158, 1155084703, 1335570247, 1426388522,
+    1179914677,
+];
+static CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV5_CLAMP_MIN: i32 = -128;
+const CONV5_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV5_OUT_LEN - 1) * CONV5_STRIDE + (CONV5_KERNEL - 1) * CONV5_DILATION <
+    CONV5_IN_LEN
+);
+const _: () = assert!(CONV5_READ_AT + CONV5_IN_LEN * CONV5_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV5_WRITE_AT + CONV5_OUT_LEN * CONV5_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv5: Conv1d 4x64 -> 2x64, k3 s1 d1, relu (ONNX node `sequential_2_1/conv1d_14_1/convolution`). Reads arena 0..256, writes 1727..1855.
+fn conv5(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV5_OUT_LEN {
+        let start = CONV5_READ_AT + position * CONV5_STRIDE * CONV5_IN_CHANNELS;
+        let mut row = [0i8; CONV5_OUT_CHANNELS];
+        let window = &arena[start..start + CONV5_KERNEL * CONV5_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV5_BIAS[c]
+                + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV5_MULTIPLIER[c],
+                CONV5_SHIFT[c],
+                CONV5_OUTPUT_ZERO_POINT,
+                CONV5_CLAMP_MIN,
+                CONV5_CLAMP_MAX,
+            );
+        }
+        let at = CONV5_WRITE_AT + position * CONV5_OUT_CHANNELS;
+        arena[at..at + CONV5_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const DENSE1_IN_FEATURES: usize = 128;
+const DENSE1_READ_AT: usize = 1727;
+const DENSE1_WRITE_AT: usize = 0;
+const DENSE1_OUT_CHANNELS: usize = 100;
+const DENSE1_ROW_LEN: usize = 128;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE1_WEIGHT_AT: usize = 35568;
+static DENSE1_WEIGHT: &[u8] = weights(
+    DENSE1_WEIGHT_AT,
+    DENSE1_OUT_CHANNELS * DENSE1_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
+    -41448, 9500, 226672, 116944, 215185, 6858, 63549, 65507, 83658, 93480, -37558, 38252, -222232,
+    42071, 125724, 81018, 161184, 28880, -225908, -5545, -180437, -68947, 5375, -5042, -207345,
+    -102379, 43356, -70296, 85921, -149171, -81754, -139979, 182413, -146985, -117418, -35356,
+    104007, -94543, -12192, 4697, 62020, 29088, 42795, 125365, 259219, 106221, -38468, -217848,
+    205739, -445, 157364, 118739, -58409, -45668, -150975, 10532, -68350, 156207, 116860, 40002,
+    58827, 231078, -40307, 100259, 16956, 81288, -116399, 27977, -36705, -148421, -75848, 8445,
+    15490, 60303, -86330, 64336, 66170, -101963, 106833, 2966, 46712, 14436, 170379, 74020, -181648,
+    -132615, 22830, 9343, 46182, -191501, 133668, -64416, -79638, -122721, 162343, 76040, 68526,
+    8685, -222679, -17763,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
+    1806514330, 1822944144, 1921376155, 1815529289, 2115913875, 2128150879, 1089600150,
+    2018180888, 1135628536, 1086940925, 1930579665, 1958387415, 1792419820, 2070755393,
+    2033603928, 1890647108, 1815341738, 1991541623, 1982649031, 1978569919, 1811187105,
+    1827006585, 1940524377, 1948673099, 1826266050, 1175828083, 1147261125, 1816283161,
+    1918599064, 1974399448, 1818356560, 1817233754, 1201865934, 1819206458, 2015387793,
+    1875077028, 2064659397, 1818758169, 1829004797, 1196137205, 2008304028, 1781650049,
+    1838650928, 1866760093, 1888121086, 1833226282, 1941644682, 1808089760, 1910455010,
+    1901269171, 2018497475, 1926065767, 2051329928, 1776563162, 1816441538, 1858140576,
+    1837074164, 1904252151, 1999842220, 1115617246, 1900898404, 1917226690, 1796653641,
+    2094748269, 1787060358, 2048923272, 1829115327, 1823123693, 1830561388, 1904855983,
+    2135815302, 1824330022, 2000599260, 1807844860, 1789856787, 1074299228, 2113894824,
+    1814008374, 1876695636, 2113068932, 1803099066, 1177093094, 2082810347, 1981340508,
+    1922323080, 1778558206, 2116700256, 1108384440, 1826338570, 1819401511, 1854161824,
+    1135328288, 1808695258, 1935683056, 1820300757, 1968842933, 1820609508, 1916549338,
+    1825913787, 1155803788,
+];
+static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -8, -9, -8, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -8, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -8, -9, -9, -9, -9,
+    -9, -9, -9, -8,
+];
+const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE1_CLAMP_MIN: i32 = -128;
+const DENSE1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE1_ROW_LEN == DENSE1_IN_FEATURES);
+const _: () = assert!(
+    DENSE1_READ_AT + DENSE1_IN_FEATURES <= ARENA_BYTES && DENSE1_WRITE_AT +
+    DENSE1_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE1_WRITE_AT + DENSE1_OUT_CHANNELS <= DENSE1_READ_AT || DENSE1_READ_AT +
+    DENSE1_IN_FEATURES <= DENSE1_WRITE_AT
+);
+/// dense1: Dense 128 -> 100, relu (ONNX node `sequential_2_1/dense_8_1/MatMul`). Reads arena 1727..1855, writes 0..100.
+fn dense1(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE1_OUT_CHANNELS {
+        let acc = DENSE1_BIAS[c]
+            + dot_i8(
+                &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
+                &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
+            );
+        arena[DENSE1_WRITE_AT + c] = requantize(
+            acc,
+            DENSE1_MULTIPLIER[c],
+            DENSE1_SHIFT[c],
+            DENSE1_OUTPUT_ZERO_POINT,
+            DENSE1_CLAMP_MIN,
+            DENSE1_CLAMP_MAX,
+        );
+    }
+}
+const DENSE2_IN_FEATURES: usize = 100;
+const DENSE2_READ_AT: usize = 0;
+const DENSE2_WRITE_AT: usize = 1805;
+const DENSE2_OUT_CHANNELS: usize = 50;
+const DENSE2_ROW_LEN: usize = 100;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE2_WEIGHT_AT: usize = 48368;
+static DENSE2_WEIGHT: &[u8] = weights(
+    DENSE2_WEIGHT_AT,
+    DENSE2_OUT_CHANNELS * DENSE2_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
+    -17870, -5826, 72194, 94059, 1790, 46865, 251521, -81211, 21082, 74949, -50304, 90957, -26379,
+    17287, -78451, -67541, -52393, 52355, -88421, 12462, 49810, -2854, 97954, 95019, -10201, -19945,
+    -12764, -125063, -114181, 2870, 2528, -68922, 78635, -37859, -113177, -89514, 42183, -91090,
+    14068, 61819, -185458, 37494, -90612, -122245, -125805, 46277, 138223, -25953, -21252, 505,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
+    1348183952, 1348941564, 1354975636, 1322388422, 1345802193, 1356439930, 1399127532,
+    1395485103, 1391270430, 1381142206, 1344190956, 1339016863, 1340243142, 1379669340,
+    1430662338, 1407855303, 1391411726, 1333631482, 1360972896, 1579321772, 1431369020,
+    1511121030, 1364197287, 1587314623, 1434356001, 1496295852, 1361682805, 1363752825,
+    1384492463, 1453321220, 1360480630, 1397224424, 1564882863, 1652028755, 1404008040,
+    1322856383, 1448965756, 1362849883, 1378796553, 1400490669, 1470622456, 1351117683,
+    1369346973, 1341944341, 1437375256, 1344768948, 1422882491, 1383962073, 1441117832,
+    1359915950,
+];
+static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8,
+];
+const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE2_CLAMP_MIN: i32 = -128;
+const DENSE2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE2_ROW_LEN == DENSE2_IN_FEATURES);
+const _: () = assert!(
+    DENSE2_READ_AT + DENSE2_IN_FEATURES <= ARENA_BYTES && DENSE2_WRITE_AT +
+    DENSE2_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE2_WRITE_AT + DENSE2_OUT_CHANNELS <= DENSE2_READ_AT || DENSE2_READ_AT +
+    DENSE2_IN_FEATURES <= DENSE2_WRITE_AT
+);
+/// dense2: Dense 100 -> 50, relu (ONNX node `sequential_2_1/dense_9_1/MatMul`). Reads arena 0..100, writes 1805..1855.
+fn dense2(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE2_OUT_CHANNELS {
+        let acc = DENSE2_BIAS[c]
+            + dot_i8(
+                &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
+                &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
+            );
+        arena[DENSE2_WRITE_AT + c] = requantize(
+            acc,
+            DENSE2_MULTIPLIER[c],
+            DENSE2_SHIFT[c],
+            DENSE2_OUTPUT_ZERO_POINT,
+            DENSE2_CLAMP_MIN,
+            DENSE2_CLAMP_MAX,
+        );
+    }
+}
+const DENSE3_IN_FEATURES: usize = 50;
+const DENSE3_READ_AT: usize = 1805;
+const DENSE3_WRITE_AT: usize = 0;
+const DENSE3_OUT_CHANNELS: usize = 10;
+const DENSE3_ROW_LEN: usize = 50;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE3_WEIGHT_AT: usize = 53368;
+static DENSE3_WEIGHT: &[u8] = weights(
+    DENSE3_WEIGHT_AT,
+    DENSE3_OUT_CHANNELS * DENSE3_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
+    8238, -3393, -118759, -40743, 81056, 13343, -53791, -19196, 71288, 115851,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
+    1308923766, 1281656664, 1323975883, 1305249657, 1322163048, 1301464173, 1314686235,
+    1351557535, 1324259584, 1261221791,
+];
+static DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+];
+const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE3_CLAMP_MIN: i32 = -128;
+const DENSE3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE3_ROW_LEN == DENSE3_IN_FEATURES);
+const _: () = assert!(
+    DENSE3_READ_AT + DENSE3_IN_FEATURES <= ARENA_BYTES && DENSE3_WRITE_AT +
+    DENSE3_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE3_WRITE_AT + DENSE3_OUT_CHANNELS <= DENSE3_READ_AT || DENSE3_READ_AT +
+    DENSE3_IN_FEATURES <= DENSE3_WRITE_AT
+);
+/// dense3: Dense 50 -> 10, relu (ONNX node `sequential_2_1/dense_10_1/MatMul`). Reads arena 1805..1855, writes 0..10.
+fn dense3(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE3_OUT_CHANNELS {
+        let acc = DENSE3_BIAS[c]
+            + dot_i8(
+                &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
+                &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
+            );
+        arena[DENSE3_WRITE_AT + c] = requantize(
+            acc,
+            DENSE3_MULTIPLIER[c],
+            DENSE3_SHIFT[c],
+            DENSE3_OUTPUT_ZERO_POINT,
+            DENSE3_CLAMP_MIN,
+            DENSE3_CLAMP_MAX,
+        );
+    }
+}
+const DENSE4_IN_FEATURES: usize = 10;
+const DENSE4_READ_AT: usize = 0;
+const DENSE4_WRITE_AT: usize = 1853;
+const DENSE4_OUT_CHANNELS: usize = 2;
+const DENSE4_ROW_LEN: usize = 10;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE4_WEIGHT_AT: usize = 53868;
+static DENSE4_WEIGHT: &[u8] = weights(
+    DENSE4_WEIGHT_AT,
+    DENSE4_OUT_CHANNELS * DENSE4_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [-27391, 36471];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1664494957, 1615795468];
+static DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+const DENSE4_OUTPUT_ZERO_POINT: i32 = -87;
+/// Output clamp: int8's range.
+const DENSE4_CLAMP_MIN: i32 = -128;
+const DENSE4_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE4_ROW_LEN == DENSE4_IN_FEATURES);
+const _: () = assert!(
+    DENSE4_READ_AT + DENSE4_IN_FEATURES <= ARENA_BYTES && DENSE4_WRITE_AT +
+    DENSE4_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE4_WRITE_AT + DENSE4_OUT_CHANNELS <= DENSE4_READ_AT || DENSE4_READ_AT +
+    DENSE4_IN_FEATURES <= DENSE4_WRITE_AT
+);
+/// dense4: Dense 10 -> 2, tanh (ONNX node `sequential_2_1/dense_11_1/MatMul`). Reads arena 0..10, writes 1853..1855.
+fn dense4(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE4_OUT_CHANNELS {
+        let acc = DENSE4_BIAS[c]
+            + dot_i8(
+                &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES],
+                &DENSE4_WEIGHT[c * DENSE4_ROW_LEN..][..DENSE4_ROW_LEN],
+            );
+        arena[DENSE4_WRITE_AT + c] = requantize(
+            acc,
+            DENSE4_MULTIPLIER[c],
+            DENSE4_SHIFT[c],
+            DENSE4_OUTPUT_ZERO_POINT,
+            DENSE4_CLAMP_MIN,
+            DENSE4_CLAMP_MAX,
+        );
+    }
+}
+/// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
+/// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
+/// single i32 running sum of i32 products does not (integer sums are exact in any order).
+const DOT_I8_LANES: usize = 32;
+/// Integer dot product of int8 `x` with int8 weights `w` (stored as bytes): products summed in
+/// i32 (no overflow: |x w| <= 2^14 and rows are far shorter than 2^31 / 2^14).
+#[inline(always)]
+fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
+    let mut lanes = [0i32; DOT_I8_LANES];
+    let x_chunks = x.chunks_exact(DOT_I8_LANES);
+    let w_chunks = w.chunks_exact(DOT_I8_LANES);
+    let tail: i32 = x_chunks
+        .remainder()
+        .iter()
+        .zip(w_chunks.remainder())
+        .map(|(&a, &b)| a as i32 * b as i8 as i32)
+        .sum();
+    for (xs, ws) in x_chunks.zip(w_chunks) {
+        for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
+            *lane += (a as i16 * b as i8 as i16) as i32;
+        }
+    }
+    lanes.iter().sum::<i32>() + tail
+}
+/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+#[inline(always)]
+fn requantize(
+    acc: i32,
+    multiplier: i32,
+    shift: i32,
+    zero_point: i32,
+    min: i32,
+    max: i32,
+) -> i8 {
+    let left = if shift > 0 { shift } else { 0 };
+    let right = if shift > 0 { 0 } else { -shift };
+    let scaled = rounding_divide_by_pot(
+        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
+        right,
+    );
+    let y = scaled + zero_point;
+    (if y < min { min } else if y > max { max } else { y }) as i8
+}
+/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
+/// saturates i32::MIN^2.
+#[inline(always)]
+fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
+    if a == i32::MIN && b == i32::MIN {
+        return i32::MAX;
+    }
+    let product = a as i64 * b as i64;
+    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
+    ((product + nudge) / (1i64 << 31)) as i32
+}
+/// x / 2^exponent rounded to nearest, ties away from zero.
+#[inline(always)]
+fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
+    let mask = ((1i64 << exponent) - 1) as i32;
+    let remainder = x & mask;
+    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
+    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+}
+/// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
+/// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
+fn round_half_away_from_zero(v: f32) -> i32 {
+    let truncated = v as i32;
+    let fraction = v - truncated as f32;
+    if fraction >= 0.5 {
+        truncated.saturating_add(1)
+    } else if fraction <= -0.5 {
+        truncated.saturating_sub(1)
+    } else {
+        truncated
+    }
+}
+/// Beyond this |x|, tanh(x) rounds to +-1 in f32 (1 - tanh(9) = 3e-8 < half an ulp of 1).
+const TANH_SATURATION: f32 = 9.0;
+/// tanh(x) = 1 - 2 / (exp(2x) + 1) for x >= 0, odd symmetry otherwise. Absolute error below
+/// 3e-7 over all finite inputs (the compiler's tests sweep it against std's tanh).
+pub fn tanh(x: f32) -> f32 {
+    let magnitude = if x < 0.0 { -x } else { x };
+    let t = if magnitude >= TANH_SATURATION {
+        1.0
+    } else {
+        1.0 - 2.0 / (exp(2.0 * magnitude) + 1.0)
+    };
+    if x < 0.0 { -t } else { t }
+}
+const LOG2_E: f32 = core::f32::consts::LOG2_E;
+/// ln 2 split in a high part exact in f32 and a low correction (Cody-Waite reduction).
+const LN_2_HIGH: f32 = 0.693_145_75;
+const LN_2_LOW: f32 = 1.428_606_8e-6;
+/// Taylor coefficients 1/n! of exp on the reduced range |r| <= ln(2)/2.
+const EXP_TAYLOR: [f32; 7] = [
+    1.0, 1.0, 0.5,
+    1.0 / 6.0,
+    1.0 / 24.0,
+    1.0 / 120.0,
+    1.0 / 720.0,
+];
+/// f32 exponent bias and mantissa width, to build 2^k from its bits.
+const F32_EXPONENT_BIAS: i32 = 127;
+const F32_MANTISSA_BITS: u32 = 23;
+/// exp(x) for 0 <= x <= 2 * TANH_SATURATION: x = k ln 2 + r, exp(r) by a degree-6 Taylor
+/// polynomial (relative error below 2e-7 for |r| <= 0.35), times 2^k built from bits.
+fn exp(x: f32) -> f32 {
+    let k = (x * LOG2_E + 0.5) as i32;
+    let r = (x - k as f32 * LN_2_HIGH) - k as f32 * LN_2_LOW;
+    let mut polynomial = 0.0f32;
+    for coefficient in EXP_TAYLOR.iter().rev() {
+        polynomial = polynomial * r + coefficient;
+    }
+    let scale = f32::from_bits(((k + F32_EXPONENT_BIAS) as u32) << F32_MANTISSA_BITS);
+    polynomial * scale
+}

@@ -1,0 +1,936 @@
+//! tinylidarnet_s_int8_qdq.onnx compiled to int8 by tinylidar-compile 0.1.0: do not edit by hand.
+//!
+//! - Source model: `tinylidarnet_s_int8_qdq.onnx`, sha256 `feeee8061050b240e8b996311af016040559010c5a319416de406604a9c42160`
+//! - Input: 271 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
+//! - Parameters: 54,286; multiply-accumulates per inference: 240,752
+//! - RAM: 1,855 B of scratch (the caller's [`Scratch`]) + 1084 B input + 8 B output (f32), + a 64 B row buffer on the stack
+//! - Flash: 58,920 B of constants plus code; the weight matrices (53,888 B) are in `tinylidarnet_s_int8_qdq_tflm.weights.bin` (sha256 `c8fc4b55bf6d1a14f8c12a99ade2bcc690cc40011567191344a3e4172464cdcc`), next to this file
+//! - Input `serving_default_scan:0` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `StatefulPartitionedCall_1:0_prequant`
+//! - Scales: the pre-quantized model's own scales and zero points, integer results as TensorFlow Lite Micro; the output is int8 at scale 8.630886e-3, zero point -87, then tanh by the model's own int8 table (`TANH_INT8`, output scale 7.8125e-3, zero point 0), dequantized to f32
+//!
+//! Scheme: TensorFlow Lite int8. Weights symmetric per output channel in [-127, 127]; activations
+//! asymmetric per tensor; int32 bias at scale s_in * s_w[c] with the input zero point folded in, so
+//! `acc = bias[c] + sum(x * w)` over raw int8 values. Requantization, gemmlowp's rounding:
+//! `y = clamp(zero_point + rounding_divide_by_pot(saturating_rounding_doubling_high_mul(acc << max(shift, 0),
+//! multiplier[c]), max(-shift, 0)))`, where the high multiply rounds to nearest with ties toward +infinity
+//! (`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the
+//! division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.
+//!
+//! Layers:
+//!
+//! | layer | op | input | output | params | MACs | flash B | output scale | zero point | reads | writes | in place |
+//! |---|---|---|---|---|---|---|---|---|---|---|---|
+//! | conv1 | Conv1d k10 s4 relu | 271x1 | 66x24 | 264 | 15840 | 528 | 3.250337e-2 | -128 | 0..271 | 271..1855 | no |
+//! | conv2 | Conv1d k8 s4 relu | 66x24 | 15x36 | 6948 | 103680 | 7344 | 2.5903571e-2 | -128 | 271..1855 | 271..811 | yes |
+//! | conv3 | Conv1d k4 s2 relu | 15x36 | 6x48 | 6960 | 41472 | 7488 | 2.5078801e-2 | -128 | 271..811 | 1567..1855 | no |
+//! | conv4 | Conv1d k3 s1 relu | 6x48 | 4x64 | 9280 | 36864 | 9984 | 1.1162882e-2 | -128 | 1567..1855 | 0..256 | no |
+//! | conv5 | Conv1d k3 s1 relu | 4x64 | 2x64 | 12352 | 24576 | 13056 | 1.0236508e-2 | -128 | 0..256 | 1727..1855 | no |
+//! | dense1 | Dense relu | 128 | 100 | 12900 | 12800 | 14000 | 7.859493e-3 | -128 | 1727..1855 | 0..100 | no |
+//! | dense2 | Dense relu | 100 | 50 | 5050 | 5000 | 5600 | 4.987502e-3 | -128 | 0..100 | 1805..1855 | no |
+//! | dense3 | Dense relu | 50 | 10 | 510 | 500 | 620 | 5.1530953e-3 | -128 | 1805..1855 | 0..10 | no |
+//! | dense4 | Dense tanh | 10 | 2 | 22 | 20 | 44 | 8.630886e-3 | -87 | 0..10 | 1853..1855 | no |
+//!
+//! Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]
+//! the caller owns (a `static` cell on an MCU keeps it off a small stack).
+#![forbid(unsafe_code)]
+#![allow(
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::approx_constant
+)]
+/// File name of the ONNX model this module was compiled from.
+pub const SOURCE_MODEL: &str = "tinylidarnet_s_int8_qdq.onnx";
+/// sha256 of the ONNX model's bytes.
+pub const SOURCE_SHA256: &str = "feeee8061050b240e8b996311af016040559010c5a319416de406604a9c42160";
+/// Scan positions the model takes.
+pub const INPUT_LEN: usize = 271;
+/// Values per scan position (1 for a plain range scan).
+pub const INPUT_CHANNELS: usize = 1;
+/// Values [`predict`] returns.
+pub const OUTPUT_LEN: usize = 2;
+/// Trainable parameters of the (float) model.
+pub const PARAMS: usize = 54286;
+/// Multiply-accumulates per inference.
+pub const MACS: usize = 240752;
+/// Bytes of weights, biases and requantization constants in flash.
+pub const WEIGHT_BYTES: usize = 58920;
+/// Bytes of [`Scratch`], the only RAM the model needs besides its input and output.
+pub const SCRATCH_BYTES: usize = core::mem::size_of::<Scratch>();
+/// Bytes of the activation arena ([`Scratch`]).
+pub const ARENA_BYTES: usize = 1855;
+/// The input quantization: `q = round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT`.
+pub const INPUT_QUANT_SCALE: f32 = 0.039215688;
+pub const INPUT_ZERO_POINT: i32 = -128;
+/// The int8 output's real value is `OUTPUT_QUANT_SCALE * (q - OUTPUT_ZERO_POINT)` (before tanh).
+pub const OUTPUT_QUANT_SCALE: f32 = 0.008630886;
+pub const OUTPUT_ZERO_POINT: i32 = -87;
+/// Where the quantized input and the int8 outputs live in the arena.
+const INPUT_AT: usize = 0;
+const OUTPUT_AT: usize = 1853;
+const _: () = assert!(INPUT_AT + INPUT_LEN * INPUT_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(OUTPUT_AT + OUTPUT_LEN <= ARENA_BYTES);
+/// Limits of an int8 value, as i32 for clamping.
+const INT8_MIN: i32 = i8::MIN as i32;
+const INT8_MAX: i32 = i8::MAX as i32;
+/// Q15 value of 1.0 in [`output_q15`].
+pub const Q15_ONE: i32 = 32767;
+/// tanh of every int8 output code in Q15 (`TANH_Q15[q + 128] = round(32767 tanh(dequantized q))`):
+/// the FPU-free output stage.
+static TANH_Q15: [i16; 256] = [
+    -11134, -10883, -10631, -10377, -10122, -9866, -9608, -9349, -9088, -8827, -8564, -8300, -8034,
+    -7768, -7501, -7232, -6962, -6692, -6420, -6148, -5875, -5601, -5326, -5050, -4774, -4496,
+    -4219, -3940, -3661, -3382, -3102, -2821, -2540, -2259, -1977, -1695, -1413, -1131, -848, -566,
+    -283, 0, 283, 566, 848, 1131, 1413, 1695, 1977, 2259, 2540, 2821, 3102, 3382, 3661, 3940, 4219,
+    4496, 4774, 5050, 5326, 5601, 5875, 6148, 6420, 6692, 6962, 7232, 7501, 7768, 8034, 8300, 8564,
+    8827, 9088, 9349, 9608, 9866, 10122, 10377, 10631, 10883, 11134, 11384, 11632, 11878, 12123,
+    12366, 12608, 12848, 13087, 13323, 13559, 13792, 14024, 14254, 14483, 14709, 14934, 15157,
+    15379, 15598, 15816, 16032, 16246, 16459, 16669, 16878, 17085, 17290, 17493, 17694, 17894,
+    18091, 18287, 18481, 18673, 18863, 19051, 19237, 19421, 19604, 19785, 19963, 20140, 20315,
+    20488, 20660, 20829, 20997, 21163, 21327, 21489, 21649, 21807, 21964, 22119, 22272, 22423,
+    22573, 22720, 22866, 23011, 23153, 23294, 23433, 23570, 23706, 23840, 23972, 24103, 24232,
+    24359, 24485, 24609, 24731, 24852, 24971, 25089, 25205, 25320, 25433, 25545, 25655, 25764,
+    25871, 25977, 26081, 26184, 26286, 26386, 26485, 26582, 26678, 26773, 26866, 26958, 27049,
+    27138, 27226, 27313, 27399, 27483, 27567, 27649, 27730, 27809, 27888, 27965, 28041, 28117,
+    28191, 28264, 28335, 28406, 28476, 28545, 28612, 28679, 28745, 28809, 28873, 28936, 28998,
+    29058, 29118, 29177, 29236, 29293, 29349, 29405, 29459, 29513, 29566, 29618, 29669, 29720,
+    29770, 29819, 29867, 29914, 29961, 30007, 30052, 30097, 30141, 30184, 30227, 30268, 30310,
+    30350, 30390, 30429, 30468, 30506, 30543, 30580, 30616, 30652, 30687, 30721, 30755, 30789,
+    30821, 30854, 30886, 30917, 30948, 30978, 31008, 31037, 31066, 31094, 31122, 31150, 31177,
+];
+/// The source model's own int8 quantization of the tanh output:
+/// `real = ACTIVATION_OUTPUT_SCALE * (q - ACTIVATION_OUTPUT_ZERO_POINT)`.
+pub const ACTIVATION_OUTPUT_SCALE: f32 = 0.0078125;
+pub const ACTIVATION_OUTPUT_ZERO_POINT: i32 = 0;
+/// The int8 tanh output for every int8 output code (`TANH_INT8[q + 128]`): the table TFLite's
+/// int8 TANH builds (`LUTPopulateInt8`, f32 arithmetic, rounding half away from zero).
+static TANH_INT8: [i8; 256] = [
+    -43, -43, -42, -41, -40, -39, -38, -37, -36, -34, -33, -32, -31, -30, -29, -28, -27, -26, -25,
+    -24, -23, -22, -21, -20, -19, -18, -16, -15, -14, -13, -12, -11, -10, -9, -8, -7, -6, -4, -3,
+    -2, -1, 0, 1, 2, 3, 4, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 18, 19, 20, 21, 22, 23, 24, 25,
+    26, 27, 28, 29, 30, 31, 32, 33, 34, 36, 37, 38, 39, 40, 41, 42, 43, 43, 44, 45, 46, 47, 48, 49,
+    50, 51, 52, 53, 54, 55, 56, 57, 57, 58, 59, 60, 61, 62, 63, 63, 64, 65, 66, 67, 68, 68, 69, 70,
+    71, 71, 72, 73, 74, 74, 75, 76, 77, 77, 78, 79, 79, 80, 81, 81, 82, 83, 83, 84, 85, 85, 86, 86,
+    87, 88, 88, 89, 89, 90, 90, 91, 92, 92, 93, 93, 94, 94, 95, 95, 96, 96, 97, 97, 98, 98, 98, 99,
+    99, 100, 100, 101, 101, 101, 102, 102, 103, 103, 103, 104, 104, 105, 105, 105, 106, 106, 106,
+    107, 107, 107, 108, 108, 108, 109, 109, 109, 110, 110, 110, 110, 111, 111, 111, 112, 112, 112,
+    112, 113, 113, 113, 113, 114, 114, 114, 114, 114, 115, 115, 115, 115, 115, 116, 116, 116, 116,
+    116, 117, 117, 117, 117, 117, 118, 118, 118, 118, 118, 118, 119, 119, 119, 119, 119, 119, 119,
+    120, 120, 120, 120, 120, 120, 120, 121, 121, 121, 121, 121, 121, 121, 121, 121, 122, 122, 122,
+];
+/// Beams of the scan the model takes. Default: the model carries no `tinylidar.scan.beams`.
+pub const SCAN_BEAMS: usize = 271;
+/// The model takes every n-th beam of a 1081-beam Hokuyo UST-10LX scan. Default: the model carries no `tinylidar.scan.decimation`.
+pub const SCAN_DECIMATION: usize = 4;
+/// Angle of the first beam. Default: the model carries no `tinylidar.scan.angle_min_rad`.
+pub const SCAN_ANGLE_MIN_RAD: f32 = -2.3561945;
+/// Angle between the model's beams. Default: the model carries no `tinylidar.scan.angle_increment_rad`.
+pub const SCAN_ANGLE_INCREMENT_RAD: f32 = 0.017453292;
+/// Ranges are clipped to this before the model sees them. Default: the model carries no `tinylidar.scan.range_max_m`.
+pub const SCAN_RANGE_MAX_M: f32 = 10.0;
+/// The model's input is range (m) times this. Default: the model carries no `tinylidar.input.scale`.
+pub const INPUT_SCALE: f32 = 1.0;
+/// steering (rad) = STEERING_OFFSET_RAD + STEERING_SCALE_RAD * output[0]. Default: the model carries no `tinylidar.output.steering.offset`.
+pub const STEERING_OFFSET_RAD: f32 = 0.0;
+/// See [`STEERING_OFFSET_RAD`]. Default: the model carries no `tinylidar.output.steering.scale`.
+pub const STEERING_SCALE_RAD: f32 = 1.0;
+/// speed (m/s) = SPEED_OFFSET_MPS + SPEED_SCALE_MPS * output[1]. Default: the model carries no `tinylidar.output.speed.offset`.
+pub const SPEED_OFFSET_MPS: f32 = 0.0;
+/// See [`SPEED_OFFSET_MPS`]. Default: the model carries no `tinylidar.output.speed.scale`.
+pub const SPEED_SCALE_MPS: f32 = 1.0;
+/// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
+pub const WEIGHTS_FILE: &str = "tinylidarnet_s_int8_qdq_tflm.weights.bin";
+/// sha256 of [`WEIGHTS_FILE`]'s bytes.
+pub const WEIGHTS_SHA256: &str = "c8fc4b55bf6d1a14f8c12a99ade2bcc690cc40011567191344a3e4172464cdcc";
+/// Bytes of [`WEIGHTS_FILE`].
+pub const WEIGHTS_LEN: usize = 53888;
+/// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
+/// flash. A file of another length does not compile.
+static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!(
+    "tinylidarnet_s_int8_qdq_tflm.weights.bin"
+);
+/// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
+const fn weights(at: usize, len: usize) -> &'static [u8] {
+    WEIGHTS.split_at(at).1.split_at(len).0
+}
+/// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
+/// fixed at compile time (see the layer table above).
+pub struct Scratch {
+    arena: [i8; ARENA_BYTES],
+}
+impl Scratch {
+    /// Zeroed scratch; `const` so it can live in a `static`.
+    pub const fn new() -> Self {
+        Scratch { arena: [0; ARENA_BYTES] }
+    }
+}
+impl Default for Scratch {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+/// Runs the model on one scan (`[position][channel]` ranges, as the float model takes them)
+/// and returns its [`OUTPUT_LEN`] outputs. Float is used only to quantize the input and to
+/// dequantize the outputs.
+pub fn predict(
+    scan: &[f32; INPUT_LEN * INPUT_CHANNELS],
+    scratch: &mut Scratch,
+) -> [f32; OUTPUT_LEN] {
+    for (q, &x) in scratch
+        .arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS]
+        .iter_mut()
+        .zip(scan)
+    {
+        *q = quantize_input(x);
+    }
+    let raw = run(&mut scratch.arena);
+    let mut out = [0.0f32; OUTPUT_LEN];
+    for (y, &q) in out.iter_mut().zip(&raw) {
+        *y = ACTIVATION_OUTPUT_SCALE
+            * (TANH_INT8[(q as i32 - INT8_MIN) as usize] as i32
+                - ACTIVATION_OUTPUT_ZERO_POINT) as f32;
+    }
+    out
+}
+/// Runs the model on an already-quantized scan (see [`quantize_input`]) and returns the raw
+/// int8 outputs (before the output activation): integer arithmetic only.
+pub fn predict_quantized(
+    scan: &[i8; INPUT_LEN * INPUT_CHANNELS],
+    scratch: &mut Scratch,
+) -> [i8; OUTPUT_LEN] {
+    scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].copy_from_slice(scan);
+    run(&mut scratch.arena)
+}
+/// `clamp(round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT, -128, 127)`, rounding half away
+/// from zero; NaN becomes the code of 0.0.
+pub fn quantize_input(x: f32) -> i8 {
+    let q = round_half_away_from_zero(x / INPUT_QUANT_SCALE)
+        .saturating_add(INPUT_ZERO_POINT);
+    q.clamp(INT8_MIN, INT8_MAX) as i8
+}
+/// The real value of an int8 output code (before the output activation).
+pub fn dequantize_output(q: i8) -> f32 {
+    OUTPUT_QUANT_SCALE * (q as i32 - OUTPUT_ZERO_POINT) as f32
+}
+/// tanh of [`predict_quantized`]'s outputs in Q15 (`Q15_ONE` = 1.0), by table lookup:
+/// no floating point at all.
+pub fn output_q15(raw: &[i8; OUTPUT_LEN]) -> [i16; OUTPUT_LEN] {
+    let mut out = [0i16; OUTPUT_LEN];
+    for (y, &q) in out.iter_mut().zip(raw) {
+        *y = TANH_Q15[(q as i32 - INT8_MIN) as usize];
+    }
+    out
+}
+/// The source model's int8 tanh output (see [`ACTIVATION_OUTPUT_SCALE`]) for
+/// [`predict_quantized`]'s outputs, by table lookup: what the pre-quantized model's own
+/// int8 output tensor holds.
+pub fn output_int8(raw: &[i8; OUTPUT_LEN]) -> [i8; OUTPUT_LEN] {
+    let mut out = [0i8; OUTPUT_LEN];
+    for (y, &q) in out.iter_mut().zip(raw) {
+        *y = TANH_INT8[(q as i32 - INT8_MIN) as usize];
+    }
+    out
+}
+/// The layers in order, on the arena; returns the int8 outputs.
+fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
+    conv1(arena);
+    conv2(arena);
+    conv3(arena);
+    conv4(arena);
+    conv5(arena);
+    dense1(arena);
+    dense2(arena);
+    dense3(arena);
+    dense4(arena);
+    let mut raw = [0i8; OUTPUT_LEN];
+    raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]);
+    raw
+}
+const CONV1_IN_LEN: usize = 271;
+const CONV1_IN_CHANNELS: usize = 1;
+const CONV1_OUT_LEN: usize = 66;
+const CONV1_KERNEL: usize = 10;
+const CONV1_STRIDE: usize = 4;
+const CONV1_DILATION: usize = 1;
+const CONV1_READ_AT: usize = 0;
+const CONV1_WRITE_AT: usize = 271;
+const CONV1_OUT_CHANNELS: usize = 24;
+const CONV1_ROW_LEN: usize = 10;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV1_WEIGHT_AT: usize = 0;
+static CONV1_WEIGHT: &[u8] = weights(
+    CONV1_WEIGHT_AT,
+    CONV1_OUT_CHANNELS * CONV1_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
+    -1715, 7787, 84700, 30267, 14403, -75648, 30745, 10369, 23421, -3430, 45492, -50, 6513, 28271,
+    41319, 45417, 29399, 983, 10188, 13310, -45936, -13875, -5768, 10564,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
+    1573811964, 1479916264, 1660613608, 1603917686, 1547788226, 1349388020, 1583235802,
+    1635710594, 1203931542, 1480036258, 1479544697, 1674453780, 1601934915, 1689017628,
+    1522429634, 1647925355, 1509897976, 1629717649, 1588263538, 1607845856, 1638144311,
+    1297747168, 1598134462, 1233955878,
+];
+static CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV1_CLAMP_MIN: i32 = -128;
+const CONV1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
+    CONV1_IN_LEN
+);
+const _: () = assert!(CONV1_READ_AT + CONV1_IN_LEN * CONV1_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv1: Conv1d 271x1 -> 66x24, k10 s4 d1, relu (ONNX node `functional_1_1/sequential_1/conv1d_1/Relu;functional_1_1/sequential_1/conv1d_1/BiasAdd;functional_1_1/sequential_1/conv1d_1/convolution/Squeeze;functional_1_1/sequential_1/conv1d_1/Squeeze;functional_1_1/sequential_1/conv1d_1/convolution1_prequant`). Reads arena 0..271, writes 271..1855.
+fn conv1(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV1_OUT_LEN {
+        let start = CONV1_READ_AT + position * CONV1_STRIDE * CONV1_IN_CHANNELS;
+        let mut row = [0i8; CONV1_OUT_CHANNELS];
+        let window = &arena[start..start + CONV1_KERNEL * CONV1_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV1_BIAS[c]
+                + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV1_MULTIPLIER[c],
+                CONV1_SHIFT[c],
+                CONV1_OUTPUT_ZERO_POINT,
+                CONV1_CLAMP_MIN,
+                CONV1_CLAMP_MAX,
+            );
+        }
+        let at = CONV1_WRITE_AT + position * CONV1_OUT_CHANNELS;
+        arena[at..at + CONV1_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV2_IN_LEN: usize = 66;
+const CONV2_IN_CHANNELS: usize = 24;
+const CONV2_OUT_LEN: usize = 15;
+const CONV2_KERNEL: usize = 8;
+const CONV2_STRIDE: usize = 4;
+const CONV2_DILATION: usize = 1;
+const CONV2_READ_AT: usize = 271;
+const CONV2_WRITE_AT: usize = 271;
+const CONV2_OUT_CHANNELS: usize = 36;
+const CONV2_ROW_LEN: usize = 192;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV2_WEIGHT_AT: usize = 240;
+static CONV2_WEIGHT: &[u8] = weights(
+    CONV2_WEIGHT_AT,
+    CONV2_OUT_CHANNELS * CONV2_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
+    232423, 158608, 90759, 247833, 26412, -104378, -323456, -47296, 125119, 19474, 92189, -11535,
+    212607, 79273, 253389, -38525, -20868, -130724, -91482, 1192, 90930, 113349, 242382, 137054,
+    120599, -170166, 146197, 69476, 7226, 85370, 93612, 58602, 221466, 33567, 16801, -147466,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
+    1479967698, 1599923541, 1587188434, 1683216582, 1524681190, 1214540344, 1212005320,
+    1261948107, 1714954370, 1646021029, 1756373704, 1546423273, 1453667600, 1550253876,
+    1452348170, 1611209605, 1525013979, 1276497892, 1412683846, 1614151218, 1319244847,
+    1769382977, 1253907134, 1444499691, 2141414316, 1320305691, 1367074940, 1407191548,
+    1406344961, 1515409686, 1254309307, 1333593867, 1599974134, 1497726918, 1331583644,
+    1716260147,
+];
+static CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV2_CLAMP_MIN: i32 = -128;
+const CONV2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV2_OUT_LEN - 1) * CONV2_STRIDE + (CONV2_KERNEL - 1) * CONV2_DILATION <
+    CONV2_IN_LEN
+);
+const _: () = assert!(CONV2_READ_AT + CONV2_IN_LEN * CONV2_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV2_WRITE_AT + CONV2_OUT_LEN * CONV2_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(CONV2_OUT_CHANNELS <= CONV2_STRIDE * CONV2_IN_CHANNELS);
+/// conv2: Conv1d 66x24 -> 15x36, k8 s4 d1, relu (ONNX node `functional_1_1/sequential_1/conv1d_1_2/Relu;functional_1_1/sequential_1/conv1d_1_2/BiasAdd;functional_1_1/sequential_1/conv1d_1_2/convolution/Squeeze;functional_1_1/sequential_1/conv1d_1_2/Squeeze;functional_1_1/sequential_1/conv1d_1_2/convolution1_prequant`). Reads arena 271..1855, writes 271..811; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels).
+fn conv2(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV2_OUT_LEN {
+        let start = CONV2_READ_AT + position * CONV2_STRIDE * CONV2_IN_CHANNELS;
+        let mut row = [0i8; CONV2_OUT_CHANNELS];
+        let window = &arena[start..start + CONV2_KERNEL * CONV2_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV2_BIAS[c]
+                + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV2_MULTIPLIER[c],
+                CONV2_SHIFT[c],
+                CONV2_OUTPUT_ZERO_POINT,
+                CONV2_CLAMP_MIN,
+                CONV2_CLAMP_MAX,
+            );
+        }
+        let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
+        arena[at..at + CONV2_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV3_IN_LEN: usize = 15;
+const CONV3_IN_CHANNELS: usize = 36;
+const CONV3_OUT_LEN: usize = 6;
+const CONV3_KERNEL: usize = 4;
+const CONV3_STRIDE: usize = 2;
+const CONV3_DILATION: usize = 1;
+const CONV3_READ_AT: usize = 271;
+const CONV3_WRITE_AT: usize = 1567;
+const CONV3_OUT_CHANNELS: usize = 48;
+const CONV3_ROW_LEN: usize = 144;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV3_WEIGHT_AT: usize = 7152;
+static CONV3_WEIGHT: &[u8] = weights(
+    CONV3_WEIGHT_AT,
+    CONV3_OUT_CHANNELS * CONV3_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
+    -66382, -154663, -122006, -20560, -928, -82366, 130115, -91411, -11540, 121698, -99042, 45584,
+    49933, -37059, -70188, 66696, -43069, -133401, -194423, -104962, 36181, -7720, -76408, -146698,
+    -220288, 223473, -165205, -41879, -39884, 18319, 10234, 226076, -201582, 775, 34816, -10267,
+    -72949, -1960, 85604, 5722, -133232, -75756, 43693, -100490, 28947, -47269, -6068, 16129,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
+    1408972547, 1500317714, 1297573306, 1283302872, 1298201963, 1379737710, 1336416473,
+    1224271438, 1412831347, 1313877785, 1195319265, 1425627381, 1280883701, 1481611913,
+    1518997734, 1243296525, 1311575620, 1605802296, 1401767391, 1280564151, 1342511069,
+    1345609400, 1492485488, 1450240834, 1187714703, 1357808904, 1361547791, 1281491336,
+    1231742336, 1198517017, 1319601269, 1247588708, 1578632440, 1352437891, 1272918737,
+    1478756980, 1402556285, 1232586361, 1380647708, 1329497286, 1225762101, 1386491370,
+    1515554072, 1473258517, 1740471212, 1243879305, 1469100659, 1545318012,
+];
+static CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV3_CLAMP_MIN: i32 = -128;
+const CONV3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV3_OUT_LEN - 1) * CONV3_STRIDE + (CONV3_KERNEL - 1) * CONV3_DILATION <
+    CONV3_IN_LEN
+);
+const _: () = assert!(CONV3_READ_AT + CONV3_IN_LEN * CONV3_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV3_WRITE_AT + CONV3_OUT_LEN * CONV3_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv3: Conv1d 15x36 -> 6x48, k4 s2 d1, relu (ONNX node `functional_1_1/sequential_1/conv1d_2_1/Relu;functional_1_1/sequential_1/conv1d_2_1/BiasAdd;functional_1_1/sequential_1/conv1d_2_1/convolution/Squeeze;functional_1_1/sequential_1/conv1d_2_1/Squeeze;functional_1_1/sequential_1/conv1d_2_1/convolution1_prequant`). Reads arena 271..811, writes 1567..1855.
+fn conv3(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV3_OUT_LEN {
+        let start = CONV3_READ_AT + position * CONV3_STRIDE * CONV3_IN_CHANNELS;
+        let mut row = [0i8; CONV3_OUT_CHANNELS];
+        let window = &arena[start..start + CONV3_KERNEL * CONV3_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV3_BIAS[c]
+                + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV3_MULTIPLIER[c],
+                CONV3_SHIFT[c],
+                CONV3_OUTPUT_ZERO_POINT,
+                CONV3_CLAMP_MIN,
+                CONV3_CLAMP_MAX,
+            );
+        }
+        let at = CONV3_WRITE_AT + position * CONV3_OUT_CHANNELS;
+        arena[at..at + CONV3_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV4_IN_LEN: usize = 6;
+const CONV4_IN_CHANNELS: usize = 48;
+const CONV4_OUT_LEN: usize = 4;
+const CONV4_KERNEL: usize = 3;
+const CONV4_STRIDE: usize = 1;
+const CONV4_DILATION: usize = 1;
+const CONV4_READ_AT: usize = 1567;
+const CONV4_WRITE_AT: usize = 0;
+const CONV4_OUT_CHANNELS: usize = 64;
+const CONV4_ROW_LEN: usize = 144;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV4_WEIGHT_AT: usize = 14064;
+static CONV4_WEIGHT: &[u8] = weights(
+    CONV4_WEIGHT_AT,
+    CONV4_OUT_CHANNELS * CONV4_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
+    -16759, -91701, 72568, -48947, 72944, -94613, -72328, 185034, 69296, -24156, -14525, -58510,
+    -124203, 134057, 121861, -23394, 15166, -15841, -19312, -265027, 9558, -83967, 110692, -15389,
+    32717, 118918, 77515, 35888, -54451, 99434, 136649, 55075, 13105, 97514, 1917, 71797, 166020,
+    -48077, 6595, 71569, -273152, -181376, -48278, -20550, 128315, -129561, 3140, 136226, -83760,
+    -8732, 159356, 170301, -8996, 119941, 208461, 151230, -127243, 96381, 20208, 19948, 16006,
+    64226, 7551, -137354,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
+    1482646806, 1318023091, 1750877644, 1766102065, 1544024438, 1470564784, 1433159244,
+    1381341807, 1529362788, 1457466641, 1320910417, 1538086305, 1544744221, 1303805015,
+    1632180394, 1380466738, 1387147516, 1474310212, 1546901124, 1295636073, 1289169102,
+    1346547240, 1641194786, 1321414380, 1392864366, 1680297264, 1473439169, 1381003771,
+    1474269378, 1429394693, 1596141952, 1399101282, 1291717242, 1462531143, 1688434860,
+    1404819139, 1392238762, 1407411564, 1752749424, 1560567501, 1270756848, 1291817890,
+    1299953043, 1411794530, 1513227928, 1371277937, 1353042393, 1486966364, 1540924169,
+    1477949384, 1514143832, 1371324235, 1442350490, 1533317854, 1438488453, 1445948971,
+    1288004740, 1416962557, 1422082128, 1281766529, 1431393433, 1338284408, 1547762821,
+    1283496106,
+];
+static CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+];
+const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV4_CLAMP_MIN: i32 = -128;
+const CONV4_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV4_OUT_LEN - 1) * CONV4_STRIDE + (CONV4_KERNEL - 1) * CONV4_DILATION <
+    CONV4_IN_LEN
+);
+const _: () = assert!(CONV4_READ_AT + CONV4_IN_LEN * CONV4_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV4_WRITE_AT + CONV4_OUT_LEN * CONV4_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv4: Conv1d 6x48 -> 4x64, k3 s1 d1, relu (ONNX node `functional_1_1/sequential_1/conv1d_3_1/Relu;functional_1_1/sequential_1/conv1d_3_1/BiasAdd;functional_1_1/sequential_1/conv1d_3_1/convolution/Squeeze;functional_1_1/sequential_1/conv1d_3_1/Squeeze;functional_1_1/sequential_1/conv1d_3_1/convolution1_prequant`). Reads arena 1567..1855, writes 0..256.
+fn conv4(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV4_OUT_LEN {
+        let start = CONV4_READ_AT + position * CONV4_STRIDE * CONV4_IN_CHANNELS;
+        let mut row = [0i8; CONV4_OUT_CHANNELS];
+        let window = &arena[start..start + CONV4_KERNEL * CONV4_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV4_BIAS[c]
+                + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV4_MULTIPLIER[c],
+                CONV4_SHIFT[c],
+                CONV4_OUTPUT_ZERO_POINT,
+                CONV4_CLAMP_MIN,
+                CONV4_CLAMP_MAX,
+            );
+        }
+        let at = CONV4_WRITE_AT + position * CONV4_OUT_CHANNELS;
+        arena[at..at + CONV4_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const CONV5_IN_LEN: usize = 4;
+const CONV5_IN_CHANNELS: usize = 64;
+const CONV5_OUT_LEN: usize = 2;
+const CONV5_KERNEL: usize = 3;
+const CONV5_STRIDE: usize = 1;
+const CONV5_DILATION: usize = 1;
+const CONV5_READ_AT: usize = 0;
+const CONV5_WRITE_AT: usize = 1727;
+const CONV5_OUT_CHANNELS: usize = 64;
+const CONV5_ROW_LEN: usize = 192;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const CONV5_WEIGHT_AT: usize = 23280;
+static CONV5_WEIGHT: &[u8] = weights(
+    CONV5_WEIGHT_AT,
+    CONV5_OUT_CHANNELS * CONV5_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
+    -122070, 53242, 2177, 15176, 15136, -201216, -266112, -171242, -87563, -28951, -12469, 15987,
+    52684, 43274, -129567, -17620, -20668, -177280, 108464, -86872, -80768, -15961, -70374, -5231,
+    134145, 39607, 237122, -13, 155, 35588, 74769, -27533, -161792, -34944, -201879, 309452,
+    -111360, 379, 118656, -229528, -165046, 84052, -82494, -24254, -70209, -109976, -132330, 82860,
+    125712, 75237, -15756, -240797, 41364, -91080, 45623, 176419, 117845, 21278, -2409, 182371,
+    2688, -85025, -38192, -26880,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
+    1311352228, 1316119427, 1273892870, 1413470208, 1399765469, 1166967491, 1165566629,
+    1210370738, 1373224342, 1478389153, 1566443804, 1290473729, 1231569162, 1217598657,
+    1344640967, 1319243309, 1750469452, 1175776752, 1576400025, 1269051970, 1179759771,
+    1207591488, 1354553777, 1289310439, 1330382361, 1204051508, 1347311062, 1302569906,
+    1221337544, 1410807790, 1632148884, 1253715918, 1178508543, 1224258470, 1504464490,
+    1235569489, 1174165399, 1217110393, 1422533930, 1177183337, 1276042318, 1336988434,
+    1177131970, 1238419787, 1447463844, 1195695335, 1319650334, 1250505216, 1418076607,
+    1443952478, 1247540320, 1170813019, 1670134891, 1182239055, 1727615426, 1536095534,
+    1651613262, 1495236756, 1243098769, 1281512042, 1155084598, 1335570125, 1426388392,
+    1179914569,
+];
+static CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+];
+const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const CONV5_CLAMP_MIN: i32 = -128;
+const CONV5_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    (CONV5_OUT_LEN - 1) * CONV5_STRIDE + (CONV5_KERNEL - 1) * CONV5_DILATION <
+    CONV5_IN_LEN
+);
+const _: () = assert!(CONV5_READ_AT + CONV5_IN_LEN * CONV5_IN_CHANNELS <= ARENA_BYTES);
+const _: () = assert!(
+    CONV5_WRITE_AT + CONV5_OUT_LEN * CONV5_OUT_CHANNELS <= ARENA_BYTES
+);
+/// conv5: Conv1d 4x64 -> 2x64, k3 s1 d1, relu (ONNX node `functional_1_1/sequential_1/conv1d_4_1/Relu;functional_1_1/sequential_1/conv1d_4_1/BiasAdd;functional_1_1/sequential_1/conv1d_4_1/convolution/Squeeze;functional_1_1/sequential_1/conv1d_4_1/Squeeze;functional_1_1/sequential_1/conv1d_4_1/convolution1_prequant`). Reads arena 0..256, writes 1727..1855.
+fn conv5(arena: &mut [i8; ARENA_BYTES]) {
+    for position in 0..CONV5_OUT_LEN {
+        let start = CONV5_READ_AT + position * CONV5_STRIDE * CONV5_IN_CHANNELS;
+        let mut row = [0i8; CONV5_OUT_CHANNELS];
+        let window = &arena[start..start + CONV5_KERNEL * CONV5_IN_CHANNELS];
+        for (c, y) in row.iter_mut().enumerate() {
+            let acc = CONV5_BIAS[c]
+                + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
+            *y = requantize(
+                acc,
+                CONV5_MULTIPLIER[c],
+                CONV5_SHIFT[c],
+                CONV5_OUTPUT_ZERO_POINT,
+                CONV5_CLAMP_MIN,
+                CONV5_CLAMP_MAX,
+            );
+        }
+        let at = CONV5_WRITE_AT + position * CONV5_OUT_CHANNELS;
+        arena[at..at + CONV5_OUT_CHANNELS].copy_from_slice(&row);
+    }
+}
+const DENSE1_IN_FEATURES: usize = 128;
+const DENSE1_READ_AT: usize = 1727;
+const DENSE1_WRITE_AT: usize = 0;
+const DENSE1_OUT_CHANNELS: usize = 100;
+const DENSE1_ROW_LEN: usize = 128;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE1_WEIGHT_AT: usize = 35568;
+static DENSE1_WEIGHT: &[u8] = weights(
+    DENSE1_WEIGHT_AT,
+    DENSE1_OUT_CHANNELS * DENSE1_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
+    -41506, 9293, 226657, 116992, 215529, 7061, 63435, 65647, 83803, 93562, -37542, 38329, -222080,
+    41985, 125878, 81293, 161244, 28776, -225772, -5609, -180274, -68601, 5376, -4758, -207519,
+    -102440, 43407, -70144, 86208, -149169, -81408, -139904, 182379, -146940, -117688, -35241,
+    103890, -94506, -12032, 4437, 61927, 29016, 42717, 125349, 259069, 106316, -38403, -217856,
+    205939, -407, 157572, 118691, -58248, -45889, -150912, 10652, -68354, 156502, 116780, 39953,
+    58781, 231152, -40448, 100228, 16989, 81275, -116480, 27934, -36569, -148510, -75701, 8704,
+    15296, 60346, -86187, 64304, 66027, -101888, 106932, 3164, 46687, 14392, 170467, 74150, -181830,
+    -132613, 22419, 9161, 46419, -191360, 133708, -64298, -79642, -122732, 162123, 75979, 68360,
+    8320, -222848, -17491,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
+    1806514709, 1822944526, 1921376557, 1815529669, 2115914318, 2128151324, 1089600379,
+    2018181311, 1135628774, 1086941153, 1930580069, 1958387825, 1792420195, 2070755827,
+    2033604354, 1890647504, 1815342118, 1991542040, 1982649447, 1978570334, 1811187484,
+    1827006968, 1940524783, 1948673507, 1826266433, 1175828329, 1147261366, 1816283541,
+    1918599466, 1974399862, 1818356941, 1817234134, 1201866185, 1819206839, 2015388215,
+    1875077421, 2064659829, 1818758550, 1829005180, 1196137455, 2008304449, 1781650423,
+    1838651313, 1866760485, 1888121481, 1833226666, 1941645089, 1808090139, 1910455410,
+    1901269570, 2018497897, 1926066170, 2051330358, 1776563534, 1816441918, 1858140965,
+    1837074549, 1904252550, 1999842639, 1115617479, 1900898802, 1917227091, 1796654017,
+    2094748708, 1787060733, 2048923701, 1829115710, 1823124075, 1830561772, 1904856382,
+    2135815750, 1824330404, 2000599679, 1807845238, 1789857162, 1074299453, 2113895267,
+    1814008754, 1876696030, 2113069375, 1803099443, 1177093341, 2082810783, 1981340923,
+    1922323482, 1778558579, 2116700699, 1108384672, 1826338953, 1819401893, 1854162213,
+    1135328526, 1808695637, 1935683462, 1820301138, 1968843345, 1820609889, 1916549740,
+    1825914170, 1155804030,
+];
+static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
+    -9, -9, -9, -9, -9, -9, -8, -9, -8, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -8, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
+    -9, -9, -9, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -8, -9, -9, -9, -9,
+    -9, -9, -9, -8,
+];
+const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE1_CLAMP_MIN: i32 = -128;
+const DENSE1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE1_ROW_LEN == DENSE1_IN_FEATURES);
+const _: () = assert!(
+    DENSE1_READ_AT + DENSE1_IN_FEATURES <= ARENA_BYTES && DENSE1_WRITE_AT +
+    DENSE1_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE1_WRITE_AT + DENSE1_OUT_CHANNELS <= DENSE1_READ_AT || DENSE1_READ_AT +
+    DENSE1_IN_FEATURES <= DENSE1_WRITE_AT
+);
+/// dense1: Dense 128 -> 100, relu (ONNX node `functional_1_1/sequential_1/dense_1/MatMul;functional_1_1/sequential_1/dense_1/Relu;functional_1_1/sequential_1/dense_1/BiasAdd_prequant_Gemm__16`). Reads arena 1727..1855, writes 0..100.
+fn dense1(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE1_OUT_CHANNELS {
+        let acc = DENSE1_BIAS[c]
+            + dot_i8(
+                &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
+                &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
+            );
+        arena[DENSE1_WRITE_AT + c] = requantize(
+            acc,
+            DENSE1_MULTIPLIER[c],
+            DENSE1_SHIFT[c],
+            DENSE1_OUTPUT_ZERO_POINT,
+            DENSE1_CLAMP_MIN,
+            DENSE1_CLAMP_MAX,
+        );
+    }
+}
+const DENSE2_IN_FEATURES: usize = 100;
+const DENSE2_READ_AT: usize = 0;
+const DENSE2_WRITE_AT: usize = 1805;
+const DENSE2_OUT_CHANNELS: usize = 50;
+const DENSE2_ROW_LEN: usize = 100;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE2_WEIGHT_AT: usize = 48368;
+static DENSE2_WEIGHT: &[u8] = weights(
+    DENSE2_WEIGHT_AT,
+    DENSE2_OUT_CHANNELS * DENSE2_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
+    -18048, -5871, 72130, 93957, 1729, 46836, 251590, -81356, 21126, 74857, -50152, 90777, -26112,
+    17186, -78259, -67589, -52505, 52289, -88303, 12566, 49939, -3090, 98105, 94780, -10221, -19905,
+    -12762, -125225, -114033, 3025, 2560, -68786, 78715, -37821, -113039, -89404, 42026, -90752,
+    13845, 61846, -185352, 37438, -90602, -122461, -125817, 45971, 137923, -25943, -21418, 493,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
+    1348183792, 1348941405, 1354975476, 1322388265, 1345802034, 1356439769, 1399127366,
+    1395484938, 1391270266, 1381142043, 1344190797, 1339016704, 1340242983, 1379669177,
+    1430662169, 1407855136, 1391411561, 1333631324, 1360972735, 1579321585, 1431368850,
+    1511120851, 1364197125, 1587314435, 1434355831, 1496295675, 1361682643, 1363752663,
+    1384492299, 1453321048, 1360480468, 1397224259, 1564882678, 1652028559, 1404007874,
+    1322856226, 1448965584, 1362849721, 1378796390, 1400490503, 1470622281, 1351117523,
+    1369346811, 1341944182, 1437375085, 1344768789, 1422882322, 1383961909, 1441117662,
+    1359915789,
+];
+static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+    -8, -8,
+];
+const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE2_CLAMP_MIN: i32 = -128;
+const DENSE2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE2_ROW_LEN == DENSE2_IN_FEATURES);
+const _: () = assert!(
+    DENSE2_READ_AT + DENSE2_IN_FEATURES <= ARENA_BYTES && DENSE2_WRITE_AT +
+    DENSE2_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE2_WRITE_AT + DENSE2_OUT_CHANNELS <= DENSE2_READ_AT || DENSE2_READ_AT +
+    DENSE2_IN_FEATURES <= DENSE2_WRITE_AT
+);
+/// dense2: Dense 100 -> 50, relu (ONNX node `functional_1_1/sequential_1/dense_1_2/MatMul;functional_1_1/sequential_1/dense_1_2/Relu;functional_1_1/sequential_1/dense_1_2/BiasAdd_prequant_Gemm__18`). Reads arena 0..100, writes 1805..1855.
+fn dense2(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE2_OUT_CHANNELS {
+        let acc = DENSE2_BIAS[c]
+            + dot_i8(
+                &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
+                &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
+            );
+        arena[DENSE2_WRITE_AT + c] = requantize(
+            acc,
+            DENSE2_MULTIPLIER[c],
+            DENSE2_SHIFT[c],
+            DENSE2_OUTPUT_ZERO_POINT,
+            DENSE2_CLAMP_MIN,
+            DENSE2_CLAMP_MAX,
+        );
+    }
+}
+const DENSE3_IN_FEATURES: usize = 50;
+const DENSE3_READ_AT: usize = 1805;
+const DENSE3_WRITE_AT: usize = 0;
+const DENSE3_OUT_CHANNELS: usize = 10;
+const DENSE3_ROW_LEN: usize = 50;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE3_WEIGHT_AT: usize = 53368;
+static DENSE3_WEIGHT: &[u8] = weights(
+    DENSE3_WEIGHT_AT,
+    DENSE3_OUT_CHANNELS * DENSE3_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
+    8332, -3452, -118893, -40693, 81007, 13331, -53699, -19272, 71469, 115857,
+];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
+    1308923766, 1281656664, 1323975883, 1305249657, 1322163048, 1301464173, 1314686235,
+    1351557535, 1324259584, 1261221791,
+];
+static DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
+    -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
+];
+const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
+/// Output clamp: the fused ReLU (the zero point) and int8's top.
+const DENSE3_CLAMP_MIN: i32 = -128;
+const DENSE3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE3_ROW_LEN == DENSE3_IN_FEATURES);
+const _: () = assert!(
+    DENSE3_READ_AT + DENSE3_IN_FEATURES <= ARENA_BYTES && DENSE3_WRITE_AT +
+    DENSE3_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE3_WRITE_AT + DENSE3_OUT_CHANNELS <= DENSE3_READ_AT || DENSE3_READ_AT +
+    DENSE3_IN_FEATURES <= DENSE3_WRITE_AT
+);
+/// dense3: Dense 50 -> 10, relu (ONNX node `functional_1_1/sequential_1/dense_2_1/MatMul;functional_1_1/sequential_1/dense_2_1/Relu;functional_1_1/sequential_1/dense_2_1/BiasAdd_prequant_Gemm__20`). Reads arena 1805..1855, writes 0..10.
+fn dense3(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE3_OUT_CHANNELS {
+        let acc = DENSE3_BIAS[c]
+            + dot_i8(
+                &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
+                &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
+            );
+        arena[DENSE3_WRITE_AT + c] = requantize(
+            acc,
+            DENSE3_MULTIPLIER[c],
+            DENSE3_SHIFT[c],
+            DENSE3_OUTPUT_ZERO_POINT,
+            DENSE3_CLAMP_MIN,
+            DENSE3_CLAMP_MAX,
+        );
+    }
+}
+const DENSE4_IN_FEATURES: usize = 10;
+const DENSE4_READ_AT: usize = 0;
+const DENSE4_WRITE_AT: usize = 1853;
+const DENSE4_OUT_CHANNELS: usize = 2;
+const DENSE4_ROW_LEN: usize = 10;
+/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
+/// symmetric per output channel.
+const DENSE4_WEIGHT_AT: usize = 53868;
+static DENSE4_WEIGHT: &[u8] = weights(
+    DENSE4_WEIGHT_AT,
+    DENSE4_OUT_CHANNELS * DENSE4_ROW_LEN,
+);
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [-27394, 36491];
+/// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+static DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1664495136, 1615795643];
+static DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+const DENSE4_OUTPUT_ZERO_POINT: i32 = -87;
+/// Output clamp: int8's range.
+const DENSE4_CLAMP_MIN: i32 = -128;
+const DENSE4_CLAMP_MAX: i32 = 127;
+const _: () = assert!(DENSE4_ROW_LEN == DENSE4_IN_FEATURES);
+const _: () = assert!(
+    DENSE4_READ_AT + DENSE4_IN_FEATURES <= ARENA_BYTES && DENSE4_WRITE_AT +
+    DENSE4_OUT_CHANNELS <= ARENA_BYTES
+);
+const _: () = assert!(
+    DENSE4_WRITE_AT + DENSE4_OUT_CHANNELS <= DENSE4_READ_AT || DENSE4_READ_AT +
+    DENSE4_IN_FEATURES <= DENSE4_WRITE_AT
+);
+/// dense4: Dense 10 -> 2, tanh (ONNX node `functional_1_1/sequential_1/dense_3_1/MatMul;functional_1_1/sequential_1/dense_3_1/BiasAdd_prequant_Gemm__22`). Reads arena 0..10, writes 1853..1855.
+fn dense4(arena: &mut [i8; ARENA_BYTES]) {
+    for c in 0..DENSE4_OUT_CHANNELS {
+        let acc = DENSE4_BIAS[c]
+            + dot_i8(
+                &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES],
+                &DENSE4_WEIGHT[c * DENSE4_ROW_LEN..][..DENSE4_ROW_LEN],
+            );
+        arena[DENSE4_WRITE_AT + c] = requantize(
+            acc,
+            DENSE4_MULTIPLIER[c],
+            DENSE4_SHIFT[c],
+            DENSE4_OUTPUT_ZERO_POINT,
+            DENSE4_CLAMP_MIN,
+            DENSE4_CLAMP_MAX,
+        );
+    }
+}
+/// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
+/// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
+/// single i32 running sum of i32 products does not (integer sums are exact in any order).
+const DOT_I8_LANES: usize = 32;
+/// Integer dot product of int8 `x` with int8 weights `w` (stored as bytes): products summed in
+/// i32 (no overflow: |x w| <= 2^14 and rows are far shorter than 2^31 / 2^14).
+#[inline(always)]
+fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
+    let mut lanes = [0i32; DOT_I8_LANES];
+    let x_chunks = x.chunks_exact(DOT_I8_LANES);
+    let w_chunks = w.chunks_exact(DOT_I8_LANES);
+    let tail: i32 = x_chunks
+        .remainder()
+        .iter()
+        .zip(w_chunks.remainder())
+        .map(|(&a, &b)| a as i32 * b as i8 as i32)
+        .sum();
+    for (xs, ws) in x_chunks.zip(w_chunks) {
+        for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
+            *lane += (a as i16 * b as i8 as i16) as i32;
+        }
+    }
+    lanes.iter().sum::<i32>() + tail
+}
+/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+#[inline(always)]
+fn requantize(
+    acc: i32,
+    multiplier: i32,
+    shift: i32,
+    zero_point: i32,
+    min: i32,
+    max: i32,
+) -> i8 {
+    let left = if shift > 0 { shift } else { 0 };
+    let right = if shift > 0 { 0 } else { -shift };
+    let scaled = rounding_divide_by_pot(
+        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
+        right,
+    );
+    let y = scaled + zero_point;
+    (if y < min { min } else if y > max { max } else { y }) as i8
+}
+/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
+/// saturates i32::MIN^2.
+#[inline(always)]
+fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
+    if a == i32::MIN && b == i32::MIN {
+        return i32::MAX;
+    }
+    let product = a as i64 * b as i64;
+    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
+    ((product + nudge) / (1i64 << 31)) as i32
+}
+/// x / 2^exponent rounded to nearest, ties away from zero.
+#[inline(always)]
+fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
+    let mask = ((1i64 << exponent) - 1) as i32;
+    let remainder = x & mask;
+    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
+    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+}
+/// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
+/// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
+fn round_half_away_from_zero(v: f32) -> i32 {
+    let truncated = v as i32;
+    let fraction = v - truncated as f32;
+    if fraction >= 0.5 {
+        truncated.saturating_add(1)
+    } else if fraction <= -0.5 {
+        truncated.saturating_sub(1)
+    } else {
+        truncated
+    }
+}
