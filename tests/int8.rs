@@ -1,5 +1,6 @@
-//! The generated int8 modules (compiled by build.rs, really built and run here) against the
-//! compiler's reference int8 interpreter, bit for bit, and against tract's fp32 in physical units.
+//! The generated int8 modules (the committed ones in models/generated, really built and run here)
+//! against the compiler's reference int8 interpreter, bit for bit, and against tract's fp32 in
+//! physical units.
 
 mod common;
 
@@ -11,7 +12,7 @@ use tinylidar_compile::import::import_path;
 use tinylidar_compile::quantize::{self, reference, Choice, QGraph};
 
 /// A bundled model's recorded scans (on its input layout) and its reference quantization, made the
-/// way build.rs made its module (calibrated on those scans with the default method choice).
+/// way its committed module was made (calibrated on those scans with the default method choice).
 struct Calibrated {
     scans: Vec<Vec<f32>>,
     graph: QGraph,

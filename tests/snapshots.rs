@@ -1,12 +1,12 @@
-//! Snapshots of the generated code (stored in snapshots/; review changes with `cargo insta review`):
-//! the full text of the tiny test model, and every bundled model with its weight arrays summarised
-//! as length + sha256 so the snapshot stays reviewable. The full text of the bundled models is
-//! compiled and run against tract in tract_agreement.rs.
+//! Snapshots of the generated code of the tiny test model (stored in snapshots/; review changes with
+//! `cargo insta review`), in fp32 and int8. The bundled models' generated code is committed in full
+//! (models/generated/modules/), compared with the compiler's output by
+//! compiler/tests/generated_modules.rs, and run against tract and the references by the other tests.
 
 mod common;
 
-use tinylidar_compile::codegen::{Options, WeightText};
-use tinylidar_compile::compile_path;
+use tinylidar_compile::codegen::Options;
+use tinylidar_compile::{compile, compile_path, Quantization};
 
 fn settings() -> insta::Settings {
     let mut settings = insta::Settings::clone_current();
@@ -15,70 +15,57 @@ fn settings() -> insta::Settings {
     settings
 }
 
-fn generated(relative: &str, weights: WeightText) -> String {
-    compile_path(&common::repo_path(relative), &Options { weights }).expect("compiles").module.text
-}
-
 #[test]
-fn tiny_model_full_text() {
-    let text = generated("tests/data/models/tiny_cnn.onnx", WeightText::Full);
+fn tiny_model() {
+    let text = compile_path(&common::repo_path("tests/data/models/tiny_cnn.onnx"), &Options::default()).expect("compiles").module.text;
     settings().bind(|| insta::assert_snapshot!("tiny_cnn", text));
 }
 
+/// The int8 module, calibrated on the bundled recorded scans with the default method choice (as the
+/// CLI does, and as the committed modules were made).
 #[test]
-fn bundled_models_with_summarised_weights() {
-    for model in ["tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_l", "mlp256_m", "mlp256_s", "tinylidarnet_l_torch"] {
-        let text = generated(&format!("models/{model}.onnx"), WeightText::Summarised);
-        assert!(text.contains("elided_weights!"), "{model}: weights are summarised");
-        settings().bind(|| insta::assert_snapshot!(model, text));
-    }
-}
-
-/// The int8 module, calibrated on the bundled recorded scans with the default method choice (as
-/// build.rs and the CLI do).
-fn generated_int8(relative: &str, weights: WeightText) -> String {
+fn tiny_model_int8() {
     use tinylidar_compile::quantize::Choice;
-    let path = common::repo_path(relative);
+    let path = common::repo_path("tests/data/models/tiny_cnn.onnx");
     let graph = tinylidar_compile::import::import_path(&path).expect("imports");
     let scans = common::scans_for_model(&path);
-    tinylidar_compile::compile_int8(&graph, &scans, Choice::Best, "bundled recorded scans", &Options { weights }, &mut |_, _| {})
-        .expect("compiles to int8")
-        .module
-        .text
-}
-
-#[test]
-fn tiny_model_int8_full_text() {
-    let text = generated_int8("tests/data/models/tiny_cnn.onnx", WeightText::Full);
+    let quantization = Quantization::Calibrate { scans: &scans, choice: Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
+    let text = compile(graph, quantization, &Options::default()).expect("compiles to int8").module.text;
     settings().bind(|| insta::assert_snapshot!("tiny_cnn_int8", text));
 }
 
+fn committed(file: &str) -> Vec<u8> {
+    let path = common::repo_path("models/generated/modules").join(file);
+    std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The committed weights files are the ones the committed modules were generated with: their sha256
+/// is the header's `WEIGHTS_SHA256` and their length `WEIGHTS_LEN` (which the module also asserts
+/// at compile time).
 #[test]
-fn bundled_models_int8_with_summarised_weights() {
-    for model in ["tinylidarnet_l", "tinylidarnet_m", "tinylidarnet_s", "mlp256_l", "mlp256_m", "mlp256_s"] {
-        let text = generated_int8(&format!("models/{model}.onnx"), WeightText::Summarised);
-        assert!(text.contains("elided_weights!"), "{model}: weights are summarised");
-        assert!(!text.contains("f32; ROW") && text.contains("dot_i8"), "{model}: integer layers");
-        settings().bind(|| insta::assert_snapshot!(format!("{model}_int8"), text));
+fn weights_files_match_their_modules() {
+    use tinylidar::models::{tinylidarnet_l, tinylidarnet_l_int8, tinylidarnet_s_int8_qdq_litert};
+    for (file, sha256, len) in [
+        (tinylidarnet_l::WEIGHTS_FILE, tinylidarnet_l::WEIGHTS_SHA256, tinylidarnet_l::WEIGHTS_LEN),
+        (tinylidarnet_l_int8::WEIGHTS_FILE, tinylidarnet_l_int8::WEIGHTS_SHA256, tinylidarnet_l_int8::WEIGHTS_LEN),
+        (tinylidarnet_s_int8_qdq_litert::WEIGHTS_FILE, tinylidarnet_s_int8_qdq_litert::WEIGHTS_SHA256, tinylidarnet_s_int8_qdq_litert::WEIGHTS_LEN),
+    ] {
+        let bytes = committed(file);
+        assert_eq!(bytes.len(), len, "{file}");
+        assert_eq!(tinylidar_compile::codegen::helpers::sha256_hex(&bytes), sha256, "{file}");
     }
 }
 
-/// A pre-quantized fixture compiled with its own scales, once per TFLite runtime it reproduces (the
-/// LiteRT one differs in its Dense requantization, `requantize_f64`).
+/// Issue 10's size bar for what the compiler writes for TinyLidarNet L (module text + weights file,
+/// the committed files, which generated_modules.rs holds equal to the compiler's output): at most
+/// 1 MiB in int8 and 2.5 MiB in fp32 (it was 2,725 KiB and 4,607 KiB of text, one literal per line).
 #[test]
-fn prequantized_fixtures_with_summarised_weights() {
-    use tinylidar_compile::quantize::from_file::Runtime;
-    for model in ["tinylidarnet_s", "mlp256_s"] {
-        let path = common::repo_path(&format!("models/quantized/{model}_int8_qdq.onnx"));
-        let imported = tinylidar_compile::import::import(&path).expect("imports");
-        let file = imported.quantization.as_ref().expect("a QDQ file");
-        for (runtime, tag) in [(Runtime::LiteRtReference, "litert"), (Runtime::TfliteMicro, "tflm")] {
-            let text = tinylidar_compile::compile_prequantized(&imported.graph, file, runtime, &Options { weights: WeightText::Summarised })
-                .expect("compiles")
-                .module
-                .text;
-            assert_eq!(text.contains("fn requantize_f64"), runtime == Runtime::LiteRtReference, "{model} {tag}");
-            settings().bind(|| insta::assert_snapshot!(format!("{model}_int8_qdq_{tag}"), text));
-        }
-    }
+fn generated_files_of_tinylidarnet_l_are_compact() {
+    use tinylidar::models::{tinylidarnet_l, tinylidarnet_l_int8};
+    const MIB: usize = 1024 * 1024;
+    let fp32 = committed("tinylidarnet_l.rs").len() + committed(tinylidarnet_l::WEIGHTS_FILE).len();
+    let int8 = committed("tinylidarnet_l_int8.rs").len() + committed(tinylidarnet_l_int8::WEIGHTS_FILE).len();
+    println!("tinylidarnet_l: fp32 {fp32} B, int8 {int8} B (module text + weights file)");
+    assert!(fp32 <= 5 * MIB / 2, "fp32: {fp32} B");
+    assert!(int8 <= MIB, "int8: {int8} B");
 }
