@@ -24,9 +24,12 @@ fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The target folder every crate of this test builds into.
-fn build_dir() -> PathBuf {
-    Path::new(env!("CARGO_TARGET_TMPDIR")).join("targets-build")
+/// The target dir for building the crate at `manifest`: one per crate. The template and an
+/// emitted crate both build a binary `tinylidar-host`, and in a shared target dir a fresh (not
+/// rebuilt) crate's binary path holds whichever of the two was built last.
+fn build_dir(manifest: &Path) -> PathBuf {
+    let name = manifest.parent().and_then(|d| d.file_name()).map_or_else(|| "crate".into(), |n| n.to_string_lossy().into_owned());
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join("targets-build").join(name)
 }
 
 fn cargo(args: &[&str], manifest: &Path) -> std::process::Output {
@@ -36,7 +39,7 @@ fn cargo(args: &[&str], manifest: &Path) -> std::process::Output {
         .arg("--offline")
         .arg("--manifest-path")
         .arg(manifest)
-        .env("CARGO_TARGET_DIR", build_dir())
+        .env("CARGO_TARGET_DIR", build_dir(manifest))
         .env_remove("RUSTFLAGS")
         .output()
         .expect("cargo runs")
@@ -97,7 +100,7 @@ fn build_and_run(dir: &Path) -> String {
     let manifest = dir.join("Cargo.toml");
     let build = cargo(&["build", "--quiet"], &manifest);
     assert!(build.status.success(), "building {} failed:\n{}", dir.display(), String::from_utf8_lossy(&build.stderr));
-    let run = Command::new(build_dir().join("debug/tinylidar-host")).arg(RECORDING).output().expect("the host binary runs");
+    let run = Command::new(build_dir(&manifest).join("debug/tinylidar-host")).arg(RECORDING).output().expect("the host binary runs");
     let stdout = String::from_utf8_lossy(&run.stdout).into_owned();
     assert!(run.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&run.stderr));
     assert!(run.stderr.is_empty(), "no scan is skipped: {}", String::from_utf8_lossy(&run.stderr));
