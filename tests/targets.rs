@@ -128,8 +128,8 @@ fn host_template_and_emitted_host_crate_print_the_workspace_modules_commands() {
     );
     assert_same(&parse(&stdout), &expected(&tiny, maps, &root().join("tests/data/models/tiny_cnn.onnx")), "template");
 
-    // Emission: TinyLidarNet S compiled to int8 as the CLI compiles it without --scans (and as the
-    // workspace's build does), written as a host crate into a fresh folder.
+    // Emission: TinyLidarNet S compiled to int8 as the CLI compiles it without --scans (and as its
+    // committed module was made), written as a host crate into a fresh folder.
     let model = root().join("models/tinylidarnet_s.onnx");
     let graph = tinylidar_compile::import::import_path(&model).expect("imports");
     let recording = tinylidar_scans::open(RECORDING).and_then(|bag| bag.read_scans(None, |_, _| {})).expect("bundled recording");

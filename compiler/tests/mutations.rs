@@ -277,6 +277,7 @@ fn run(mutant: &Mutant) -> Result<(), String> {
             }
         }
         None => {
+            // The fp32 module is not run, but generating it must not panic either.
             compile(graph.clone(), Quantization::Float, &options).map_err(|e| e.to_string())?;
             let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "mutation test", progress: &mut |_, _| {} };
             let compiled = compile(graph, calibrate, &options).map_err(|e| e.to_string())?;
