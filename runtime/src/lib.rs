@@ -83,9 +83,17 @@
 //! [`ModelContract`], whose [`ModelContract::scan_config`] and [`ModelContract::command_config`]
 //! configure the two sides above.
 //!
+//! # Firmware core
+//!
+//! [`mod@firmware`] is what a board's firmware is built from: the framed serial protocol
+//! ([`firmware::protocol`], byte tables included), the [`firmware::Model`] and
+//! [`firmware::Clock`] traits, and [`firmware::Firmware`], which answers scans with commands
+//! and keeps the fail-safe.
+//!
 //! # Features
 //!
-//! `defmt`: derives `defmt::Format` for the error, report and config types.
+//! `defmt`: derives `defmt::Format` for the error, report and config types and the protocol's
+//! messages.
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
@@ -106,6 +114,7 @@ pub mod command;
 pub mod contract;
 pub mod error;
 pub mod filter;
+pub mod firmware;
 pub mod layout;
 pub mod median;
 pub mod pipeline;

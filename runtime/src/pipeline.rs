@@ -180,6 +180,15 @@ impl<const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize, const MEDIAN_K: usize>
         &self.config
     }
 
+    /// Changes the sensor's minimum valid range (a scan message may carry its own), after
+    /// validating the changed configuration; on error nothing changes.
+    pub fn set_range_min_m(&mut self, range_min_m: f32) -> Result<(), ScanError> {
+        let config = self.config.with_range_min_m(range_min_m);
+        config.validate()?;
+        self.config = config;
+        Ok(())
+    }
+
     /// Scans currently held by the temporal median (0 when it is off).
     pub fn scans_held(&self) -> usize {
         self.median.len()
