@@ -377,11 +377,21 @@ pub const POLL_CHUNK: usize = 64;
 /// Encodes `reply` and writes it to `tx`.
 fn send<W: Write>(reply: &DeviceMessage, tx: &mut W) -> Result<(), W::Error> {
     let mut frame = [0u8; MAX_REPLY_FRAME];
-    // Cannot fail: every reply fits MAX_REPLY_FRAME (a unit test encodes the longest one).
-    match reply.encode(&mut frame) {
-        Ok(n) => tx.write_all(frame.get(..n).unwrap_or(&[])),
-        Err(_) => Ok(()),
+    // Cannot fail: every reply fits MAX_REPLY_FRAME (a test encodes the longest one).
+    let Ok(n) = reply.encode(&mut frame) else {
+        return Ok(());
+    };
+    // Not `Write::write_all`: it panics if `write` returns `Ok(0)` (which the trait forbids
+    // for a non-empty buffer) or a count over the buffer's length. Here such a writer loses the
+    // rest of the frame, which the host sees as a missing reply.
+    let mut rest = frame.get(..n).unwrap_or(&[]);
+    while !rest.is_empty() {
+        match tx.write(rest)? {
+            0 => break,
+            written => rest = rest.get(written..).unwrap_or(&[]),
+        }
     }
+    Ok(())
 }
 
 impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
