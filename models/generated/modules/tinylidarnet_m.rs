@@ -481,9 +481,14 @@ const F32_BYTES: usize = 4;
 /// Lanes of partial sums in [`dot`]; independent sums let the loop vectorise.
 const DOT_LANES: usize = 8;
 /// The f32 whose little-endian bytes start `bytes` (an unaligned load on little-endian targets).
+/// Callers pass `chunks_exact(F32_BYTES)` chunks; `first_chunk` rather than indexing leaves no
+/// panic path where the optimiser cannot see that length (a shorter slice would read 0.0).
 #[inline(always)]
 fn f32_at(bytes: &[u8]) -> f32 {
-    f32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]])
+    match bytes.first_chunk::<F32_BYTES>() {
+        Some(bytes) => f32::from_le_bytes(*bytes),
+        None => 0.0,
+    }
 }
 /// Dot product of `a` with the little-endian f32 weights `w` (`4 * a.len()` bytes).
 #[inline(always)]
