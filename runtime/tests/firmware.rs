@@ -10,7 +10,7 @@ use proptest::prelude::*;
 use tinylidar_runtime::firmware::embedded_io;
 use tinylidar_runtime::firmware::protocol::{
     self, crc32, encode_scan, fail_safe_code, reject_reason, CommandReply, DeviceMessage,
-    FrameDecoder, FrameError, HostMessage, ModelInfo, ModelName, ParseError, Precision,
+    ActuatorState, FrameDecoder, FrameError, HostMessage, ModelInfo, ModelName, ParseError, Precision,
     Rejected, ScanHeader, Stats, MAX_FRAME, MAX_REPLY_FRAME,
 };
 use tinylidar_runtime::firmware::{Clock, Firmware, FirmwareError, Model};
@@ -30,6 +30,10 @@ const SCAN_FRAME: &str = "000a01020403020140420f010101010ecdcc4cbecdcccc3dcdcc4c
 const HELLO_FRAME: &str = "000701012813c52f00";
 /// Python: `struct.pack('<BBIffBffI', 1, 0x82, 7, 0.25, 1.5, 0, 0.125, -0.5, 1234)`, framed.
 const COMMAND_FRAME: &str = "00040182070101010103803e0103c03f010101023e010104bfd20401050c3efe8b00";
+/// Python: `struct.pack('<BBQffBQ', 1, 0x85, 1_200_000, 0.25, 2.5, 0, 1_000_000)`, framed.
+const ACTUATOR_FRAME: &str = "00060185804f1201010101010103803e010320400440420f010101010546590e5200";
+/// Python: a `GetActuator` payload `01 04`, framed.
+const GET_ACTUATOR_FRAME: &str = "00070104a7e7af5f00";
 
 const SCAN_RANGES_MM: [u16; 5] = [1000, 0, 3000, 12000, 2500];
 const SCAN_HEADER: ScanHeader = ScanHeader::new(0x0102_0304, 1_000_000, -0.2, 0.1, 0.05);
@@ -205,6 +209,16 @@ fn encoders_write_the_python_reference_bytes() {
     });
     let n = command.encode(&mut out).unwrap();
     assert_eq!(out[..n], hex(COMMAND_FRAME)[..]);
+    let actuator = DeviceMessage::Actuator(ActuatorState {
+        now_us: 1_200_000,
+        command: Command { steering_rad: 0.25, speed_mps: 2.5 },
+        fail_safe: 0,
+        last_scan_us: 1_000_000,
+    });
+    let n = actuator.encode(&mut out).unwrap();
+    assert_eq!(out[..n], hex(ACTUATOR_FRAME)[..]);
+    let n = HostMessage::GetActuator.encode(&mut out).unwrap();
+    assert_eq!(out[..n], hex(GET_ACTUATOR_FRAME)[..]);
     // And the decoder reads the reference bytes back.
     let frame = hex(COMMAND_FRAME);
     let payload = FrameDecoder::new().decode(&mut frame.as_slice()).unwrap().unwrap().to_vec();
@@ -245,6 +259,12 @@ fn every_message_round_trips() {
             latency_mean_us: u32::MAX,
         }),
         DeviceMessage::Rejected(Rejected { seq: 3, reason: reject_reason::NO_VALID_BEAM }),
+        DeviceMessage::Actuator(ActuatorState {
+            now_us: u64::MAX - 1,
+            command: Command::NEUTRAL,
+            fail_safe: fail_safe_code::SCAN_TIMEOUT,
+            last_scan_us: u64::MAX,
+        }),
     ];
     for message in device {
         let n = message.encode(&mut out).unwrap();
@@ -256,7 +276,7 @@ fn every_message_round_trips() {
         let m = back.encode(&mut again).unwrap();
         assert_eq!(out[..n], again[..m], "{message:?}");
     }
-    for message in [HostMessage::Hello, HostMessage::GetStats] {
+    for message in [HostMessage::Hello, HostMessage::GetStats, HostMessage::GetActuator] {
         let n = message.encode(&mut out).unwrap();
         let payload = FrameDecoder::new().decode(&mut &out[..n]).unwrap().unwrap().to_vec();
         assert_eq!(HostMessage::parse(&payload), Ok(message));
@@ -527,6 +547,21 @@ fn the_fail_safe_fires_exactly_after_the_contract_timeout() {
     exchange(&mut fw, &hex(SCAN_FRAME), t0 + 150_000);
     assert_eq!(fw.actuator_command(t0 + 150_000 + timeout), c);
     assert_eq!(fw.actuator_command(t0 + 150_000 + timeout + 1), Command::NEUTRAL);
+
+    // The same over the wire: `GetActuator` answers with the state at the device's clock.
+    let ask = |fw: &mut Fw, now| match exchange(fw, &hex(GET_ACTUATOR_FRAME), now).as_slice() {
+        [DeviceMessage::Actuator(a)] => *a,
+        other => panic!("expected Actuator, got {other:?}"),
+    };
+    let (mut fw, _) = firmware();
+    let a = ask(&mut fw, 5);
+    assert_eq!((a.now_us, a.command, a.fail_safe, a.last_scan_us), (5, Command::NEUTRAL, fail_safe_code::NO_SCAN_YET, u64::MAX));
+    exchange(&mut fw, &hex(SCAN_FRAME), t0);
+    let a = ask(&mut fw, t0 + timeout);
+    assert_eq!((a.now_us, a.command, a.fail_safe, a.last_scan_us), (t0 + timeout, c, 0, t0));
+    let a = ask(&mut fw, t0 + timeout + 1);
+    assert_eq!((a.command, a.fail_safe, a.last_scan_us), (Command::NEUTRAL, fail_safe_code::SCAN_TIMEOUT, t0));
+    assert_eq!(fw.actuator_state(t0 + timeout + 1), a);
 
     // A configured timeout is the one in force.
     let probe = Probe::new();

@@ -4,7 +4,7 @@
 //! mapping, the fail-safe, counters) is here, the same on every board and on the host.
 //!
 //! - [`protocol`]: the wire format, with its byte tables.
-//! - [`Model`]: the generated module behind a two-method trait ([`firmware_model!`] writes it).
+//! - [`Model`]: the generated module behind a two-method trait ([`firmware_model!`](crate::firmware_model) writes it).
 //! - [`Clock`]: monotonic microseconds from the board's timer.
 //!
 //! What happens to a `Scan` message, in order:
@@ -14,7 +14,7 @@
 //! 3. The [`ScanPipeline`] configured from the [`ModelContract`] (no temporal median: each scan
 //!    stands alone, as `tinylidar-host` runs it) interpolates invalid beams, clips, resamples
 //!    from the scan's layout onto the model's and decimates; the scan's `range_min_m` applies.
-//!    An error is answered with `Rejected` and its [`reject_reason`](protocol::reject_reason).
+//!    An error is answered with `Rejected` and its [reject reason](mod@protocol::reject_reason).
 //! 4. The input is multiplied by the contract's `input_scale`, and [`Model::predict`] runs,
 //!    timed with the [`Clock`].
 //! 5. The [`CommandMapper`] maps and clamps the two outputs; the scan feeds its watchdog at the
@@ -79,7 +79,7 @@ use crate::error::{CommandError, ScanError};
 use crate::layout::BeamLayout;
 use crate::pipeline::ScanPipeline;
 use protocol::{
-    fail_safe_code, reject_reason, reject_reason_of, CommandReply, DeviceMessage, FrameDecoder,
+    fail_safe_code_of, reject_reason, reject_reason_of, ActuatorState, CommandReply, DeviceMessage, FrameDecoder,
     HostMessage, ModelInfo, Rejected, Scan, Stats, MAX_BEAMS, MAX_REPLY_FRAME,
 };
 
@@ -216,6 +216,8 @@ struct Core<M, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize> {
     ranges_m: [f32; SENSOR_BEAMS],
     input: [f32; MODEL_BEAMS],
     last_command: Command,
+    /// When the last valid scan was taken up (the mapper's watchdog holds the same time).
+    last_scan_us: Option<u64>,
     stats: Stats,
     latency_total_us: u64,
 }
@@ -272,6 +274,7 @@ impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
                 ranges_m: [0.0; SENSOR_BEAMS],
                 input: [0.0; MODEL_BEAMS],
                 last_command: Command::NEUTRAL,
+                last_scan_us: None,
                 stats: Stats::default(),
                 latency_total_us: 0,
             },
@@ -280,7 +283,7 @@ impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
 
     /// Feeds bytes received from the host and writes a reply frame to `tx` for every complete,
     /// valid frame among them (`Hello` -> `ModelInfo`, `Scan` -> `Command` or `Rejected`,
-    /// `GetStats` -> `Stats`). Malformed frames are counted in [`stats`](Self::stats) and get no
+    /// `GetStats` -> `Stats`, `GetActuator` -> `Actuator`). Malformed frames are counted in [`stats`](Self::stats) and get no
     /// reply. A partial frame at the end stays buffered for the next call. On a write error the
     /// remaining bytes are still processed (their replies are not sent) and the first error is
     /// returned.
@@ -329,10 +332,13 @@ impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
     /// (age > timeout; exactly the timeout still drives), none arrived yet, or the clock went
     /// backwards.
     pub fn actuator_command(&self, now_us: u64) -> Command {
-        match self.core.mapper.watchdog(now_us) {
-            Ok(()) => self.core.last_command,
-            Err(_) => Command::NEUTRAL,
-        }
+        self.core.actuator_state(now_us).command
+    }
+
+    /// [`actuator_command`](Self::actuator_command) with the reason for a neutral command and the
+    /// time of the last valid scan (the `Actuator` reply to `GetActuator`).
+    pub fn actuator_state(&self, now_us: u64) -> ActuatorState {
+        self.core.actuator_state(now_us)
     }
 
     /// The counters.
@@ -414,8 +420,19 @@ impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
                 sensor_beams: u16::try_from(SENSOR_BEAMS).unwrap_or(u16::MAX),
             },
             HostMessage::GetStats => DeviceMessage::Stats(self.stats),
+            HostMessage::GetActuator => DeviceMessage::Actuator(self.actuator_state(clock.now_us())),
             HostMessage::Scan(scan) => self.reply_to_scan(&scan, clock),
         })
+    }
+
+    fn actuator_state(&self, now_us: u64) -> ActuatorState {
+        let watchdog = self.mapper.watchdog(now_us);
+        ActuatorState {
+            now_us,
+            command: if watchdog.is_ok() { self.last_command } else { Command::NEUTRAL },
+            fail_safe: fail_safe_code_of(watchdog.err().as_ref()),
+            last_scan_us: self.last_scan_us.unwrap_or(u64::MAX),
+        }
     }
 
     fn reply_to_scan<C: Clock>(&mut self, scan: &Scan<'_>, clock: &mut C) -> DeviceMessage {
@@ -435,13 +452,14 @@ impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
             return reject(&mut self.stats, reject_reason::MODEL);
         };
         self.mapper.feed_scan(now_us);
+        self.last_scan_us = Some(now_us);
         let out = self.mapper.command(steering_out, speed_out, now_us);
         self.last_command = out.command;
         self.record_inference(inference_us, out.fail_safe.is_some());
         DeviceMessage::Command(CommandReply {
             seq,
             command: out.command,
-            fail_safe: fail_safe_code(out.fail_safe.as_ref()),
+            fail_safe: fail_safe_code_of(out.fail_safe.as_ref()),
             outputs: [steering_out, speed_out],
             inference_us,
         })

@@ -44,6 +44,7 @@
 //! | | | 26 | `beams` | u16 | number of ranges, `n` |
 //! | | | 28 | `ranges_mm` | u16 x n | ranges in millimetres, 0 = no return (see [`range_to_mm`]) |
 //! | 0x03 | `GetStats` | - | (no body; payload is 2 bytes) | | asks for `Stats` |
+//! | 0x04 | `GetActuator` | - | (no body; payload is 2 bytes) | | asks for `Actuator` |
 //!
 //! A `Scan` payload is `28 + 2 n` bytes. Device to host:
 //!
@@ -60,14 +61,20 @@
 //! | 0x82 | `Command` | 2 | `seq` | u32 | the scan's `seq` |
 //! | | | 6 | `steering_rad` | f32 | commanded steering angle, left positive |
 //! | | | 10 | `speed_mps` | f32 | commanded speed |
-//! | | | 14 | `fail_safe` | u8 | 0, or why the command is neutral ([`fail_safe_code`]) |
+//! | | | 14 | `fail_safe` | u8 | 0, or why the command is neutral ([`fail_safe_code`](mod@fail_safe_code)) |
 //! | | | 15 | `outputs` | f32 x 2 | the model's raw outputs (steering, speed) |
 //! | | | 23 | `inference_us` | u32 | time spent in the model, device clock |
 //! | 0x83 | `Stats` | 2 | 14 counters | u32 x 14 | in the order of the [`Stats`] fields |
 //! | 0x84 | `Rejected` | 2 | `seq` | u32 | the scan's `seq` |
 //! | | | 6 | `reason` | u8 | why the scan was refused ([`reject_reason`]) |
+//! | 0x85 | `Actuator` | 2 | `now_us` | u64 | device clock when asked |
+//! | | | 10 | `steering_rad` | f32 | what the servo gets now |
+//! | | | 14 | `speed_mps` | f32 | what the ESC gets now |
+//! | | | 18 | `fail_safe` | u8 | 0, or why it is neutral now (e.g. `SCAN_TIMEOUT`) |
+//! | | | 19 | `last_scan_us` | u64 | device time the last valid scan was taken up; `u64::MAX` if none |
 //!
-//! Payload lengths: `ModelInfo` 73 + name_len, `Command` 27, `Stats` 58, `Rejected` 7.
+//! Payload lengths: `ModelInfo` 73 + name_len, `Command` 27, `Stats` 58, `Rejected` 7,
+//! `Actuator` 27.
 //!
 //! # Use
 //!
@@ -119,6 +126,8 @@ pub const COMMAND_LEN: usize = 27;
 pub const STATS_LEN: usize = HEADER_LEN + 4 * Stats::COUNTERS;
 /// Payload bytes of `Rejected`.
 pub const REJECTED_LEN: usize = 7;
+/// Payload bytes of `Actuator`.
+pub const ACTUATOR_LEN: usize = 27;
 /// Longest device-to-host payload (`ModelInfo` with a full name).
 pub const MAX_REPLY_PAYLOAD: usize = MODEL_INFO_FIXED_LEN + MODEL_NAME_MAX;
 
@@ -151,6 +160,8 @@ pub mod message_type {
     pub const SCAN: u8 = 0x02;
     /// Host -> device: ask for `Stats`.
     pub const GET_STATS: u8 = 0x03;
+    /// Host -> device: ask for `Actuator`.
+    pub const GET_ACTUATOR: u8 = 0x04;
     /// Device -> host: the model the board runs.
     pub const MODEL_INFO: u8 = 0x81;
     /// Device -> host: the command for a scan.
@@ -159,6 +170,8 @@ pub mod message_type {
     pub const STATS: u8 = 0x83;
     /// Device -> host: a scan the pipeline refused.
     pub const REJECTED: u8 = 0x84;
+    /// Device -> host: what the actuators get now.
+    pub const ACTUATOR: u8 = 0x85;
 }
 
 /// `Rejected.reason` values: why the device refused a scan (it sent no command for it, and the
@@ -197,9 +210,9 @@ pub fn reject_reason_of(error: &ScanError) -> u8 {
 pub mod fail_safe_code {
     /// The command is the model's, mapped and clamped.
     pub const NONE: u8 = 0;
-    /// No valid scan yet (not sent in replies: a reply always follows a valid scan).
+    /// No valid scan yet (only in `Actuator`: a `Command` always follows a valid scan).
     pub const NO_SCAN_YET: u8 = 1;
-    /// The last valid scan is older than the timeout (not sent in replies, see above).
+    /// The last valid scan is older than the timeout (only in `Actuator`).
     pub const SCAN_TIMEOUT: u8 = 2;
     /// The device clock went backwards.
     pub const CLOCK_WENT_BACKWARDS: u8 = 3;
@@ -207,8 +220,8 @@ pub mod fail_safe_code {
     pub const NON_FINITE_OUTPUT: u8 = 4;
 }
 
-/// The `fail_safe_code` of a fail-safe reason (`None` -> [`fail_safe_code::NONE`]).
-pub fn fail_safe_code(reason: Option<&FailSafe>) -> u8 {
+/// The [`fail_safe_code`](mod@fail_safe_code) of a fail-safe reason (`None` -> [`fail_safe_code::NONE`]).
+pub fn fail_safe_code_of(reason: Option<&FailSafe>) -> u8 {
     match reason {
         None => fail_safe_code::NONE,
         Some(FailSafe::NoScanYet) => fail_safe_code::NO_SCAN_YET,
@@ -874,7 +887,7 @@ pub struct CommandReply {
     pub seq: u32,
     /// The command (neutral when `fail_safe` is not 0).
     pub command: Command,
-    /// [`fail_safe_code`]: 0, or why the command is neutral.
+    /// [`fail_safe_code`](mod@fail_safe_code): 0, or why the command is neutral.
     pub fail_safe: u8,
     /// The model's raw outputs (steering, speed), before mapping.
     pub outputs: [f32; 2],
@@ -897,6 +910,20 @@ impl CommandReply {
         };
         self.seq == other.seq && self.fail_safe == other.fail_safe && bits(self) == bits(other)
     }
+}
+
+/// What the servo and ESC get at `now_us` (the reply to `GetActuator`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ActuatorState {
+    /// Device clock when the state was read, microseconds.
+    pub now_us: u64,
+    /// The command in force (neutral when `fail_safe` is not 0).
+    pub command: Command,
+    /// [`fail_safe_code`](mod@fail_safe_code): 0, or why the actuators are neutral.
+    pub fail_safe: u8,
+    /// Device time the last valid scan was taken up; `u64::MAX` if there was none.
+    pub last_scan_us: u64,
 }
 
 /// A scan the device refused.
@@ -1031,6 +1058,8 @@ pub enum HostMessage<'a> {
     Scan(Scan<'a>),
     /// Asks for `Stats`.
     GetStats,
+    /// Asks for `Actuator`.
+    GetActuator,
 }
 
 impl<'a> HostMessage<'a> {
@@ -1040,6 +1069,7 @@ impl<'a> HostMessage<'a> {
         let message = match message_type {
             message_type::HELLO => HostMessage::Hello,
             message_type::GET_STATS => HostMessage::GetStats,
+            message_type::GET_ACTUATOR => HostMessage::GetActuator,
             message_type::SCAN => {
                 let header = ScanHeader {
                     seq: r.u32()?,
@@ -1066,6 +1096,7 @@ impl<'a> HostMessage<'a> {
         match self {
             HostMessage::Hello => FrameWriter::start(out, message_type::HELLO)?.finish(),
             HostMessage::GetStats => FrameWriter::start(out, message_type::GET_STATS)?.finish(),
+            HostMessage::GetActuator => FrameWriter::start(out, message_type::GET_ACTUATOR)?.finish(),
             HostMessage::Scan(scan) => {
                 let mut w = start_scan(out, &scan.header, scan.ranges_mm.len())?;
                 w.bytes(scan.ranges_mm.0)?;
@@ -1115,6 +1146,8 @@ pub enum DeviceMessage {
     Stats(Stats),
     /// The reply to a `Scan` the pipeline refused.
     Rejected(Rejected),
+    /// The reply to `GetActuator`.
+    Actuator(ActuatorState),
 }
 
 impl DeviceMessage {
@@ -1159,6 +1192,15 @@ impl DeviceMessage {
                 let mut w = FrameWriter::start(out, message_type::REJECTED)?;
                 w.u32(r.seq)?;
                 w.u8(r.reason)?;
+                w.finish()
+            }
+            DeviceMessage::Actuator(a) => {
+                let mut w = FrameWriter::start(out, message_type::ACTUATOR)?;
+                w.u64(a.now_us)?;
+                w.f32(a.command.steering_rad)?;
+                w.f32(a.command.speed_mps)?;
+                w.u8(a.fail_safe)?;
+                w.u64(a.last_scan_us)?;
                 w.finish()
             }
         }
@@ -1219,6 +1261,15 @@ impl DeviceMessage {
             message_type::REJECTED => DeviceMessage::Rejected(Rejected {
                 seq: r.u32()?,
                 reason: r.u8()?,
+            }),
+            message_type::ACTUATOR => DeviceMessage::Actuator(ActuatorState {
+                now_us: r.u64()?,
+                command: Command {
+                    steering_rad: r.f32()?,
+                    speed_mps: r.f32()?,
+                },
+                fail_safe: r.u8()?,
+                last_scan_us: r.u64()?,
             }),
             other => return Err(ParseError::UnknownType { message_type: other }),
         };
