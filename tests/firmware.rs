@@ -2,6 +2,9 @@
 //! recorded scan, sent as protocol frames, is answered with exactly the command that the runtime's
 //! pipeline, the module's `predict` and the `CommandMapper` give when called directly.
 
+use std::cell::RefCell;
+use std::rc::Rc;
+
 use tinylidar_models::models::tinylidarnet_s_int8 as s_int8;
 use tinylidar_runtime::firmware::embedded_io;
 use tinylidar_runtime::firmware::protocol::{
@@ -18,7 +21,23 @@ tinylidar_runtime::firmware_model!(
 
 /// The recordings' Hokuyo UST-10LX beams.
 const SENSOR_BEAMS: usize = 1081;
-type Board = Firmware<SInt8, SENSOR_BEAMS, { s_int8::INPUT_LEN }>;
+type Board = Firmware<Recorded, SENSOR_BEAMS, { s_int8::INPUT_LEN }>;
+
+/// The module, keeping a copy of every input the firmware gives it (so the preprocessing is
+/// compared bit for bit too, not only through int8 quantization, which hides 1-ulp differences).
+struct Recorded {
+    model: SInt8,
+    inputs: Rc<RefCell<Vec<Vec<f32>>>>,
+}
+impl Model for Recorded {
+    fn info(&self) -> tinylidar_runtime::firmware::protocol::ModelInfo {
+        self.model.info()
+    }
+    fn predict(&mut self, input: &[f32]) -> Option<[f32; 2]> {
+        self.inputs.borrow_mut().push(input.to_vec());
+        self.model.predict(input)
+    }
+}
 
 /// Microseconds advancing by 3 per read.
 struct Ticks(u64);
@@ -43,8 +62,10 @@ impl embedded_io::Write for Tx {
     }
 }
 
-fn board() -> Board {
-    Board::new(SInt8::new(), tinylidar_runtime::model_contract!(s_int8)).expect("S int8 fits the firmware")
+fn board() -> (Board, Rc<RefCell<Vec<Vec<f32>>>>) {
+    let inputs = Rc::new(RefCell::new(Vec::new()));
+    let model = Recorded { model: SInt8::new(), inputs: inputs.clone() };
+    (Board::new(model, tinylidar_runtime::model_contract!(s_int8)).expect("S int8 fits the firmware"), inputs)
 }
 
 #[test]
@@ -77,7 +98,7 @@ fn recorded_scans_get_exactly_the_directly_computed_commands() {
         stream.extend_from_slice(&frame[..n]);
         scans_mm.push((header, mm));
     }
-    let mut device = board();
+    let (mut device, device_inputs) = board();
     let mut tx = Tx(Vec::new());
     device.receive(&stream, &mut Ticks(0), &mut tx).unwrap();
 
@@ -96,9 +117,11 @@ fn recorded_scans_get_exactly_the_directly_computed_commands() {
     // The independent path: the runtime's pieces and the module, called directly.
     let contract = tinylidar_runtime::model_contract!(s_int8);
     let mut scratch = s_int8::Scratch::new();
-    let mut host = board();
+    let (mut host, _) = board();
+    let device_inputs = device_inputs.borrow();
+    assert_eq!(device_inputs.len(), 400);
     let mut steering_values = std::collections::BTreeSet::new();
-    for ((header, mm), reply) in scans_mm.iter().zip(&replies) {
+    for (((header, mm), reply), device_input) in scans_mm.iter().zip(&replies).zip(device_inputs.iter()) {
         let ranges_m: Vec<f32> = mm.iter().map(|&mm| f32::from(mm) / 1000.0).collect();
         let config = contract.scan_config().with_range_min_m(header.range_min_m);
         let mut pipeline = ScanPipeline::<SENSOR_BEAMS, { s_int8::INPUT_LEN }, 0>::new(config).unwrap();
@@ -106,6 +129,8 @@ fn recorded_scans_get_exactly_the_directly_computed_commands() {
         let mut input = [0.0f32; s_int8::INPUT_LEN];
         pipeline.process(&ranges_m, &sensor, &mut input).unwrap();
         input.iter_mut().for_each(|x| *x *= s_int8::INPUT_SCALE);
+        let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(device_input), bits(&input), "scan {}: model input", header.seq);
         let [steering, speed] = s_int8::predict(&input, &mut scratch);
         let mut mapper = CommandMapper::new(contract.command_config()).unwrap();
         mapper.feed_scan(1);
