@@ -79,8 +79,8 @@ use crate::error::{CommandError, ScanError};
 use crate::layout::BeamLayout;
 use crate::pipeline::ScanPipeline;
 use protocol::{
-    fail_safe_code_of, reject_reason, reject_reason_of, ActuatorState, CommandReply, DeviceMessage, FrameDecoder,
-    HostMessage, ModelInfo, Rejected, Scan, Stats, MAX_BEAMS, MAX_REPLY_FRAME,
+    fail_safe_code_of, reject_reason, reject_reason_of, ActuatorState, CommandReply, DeviceMessage,
+    FrameDecoder, HostMessage, ModelInfo, Rejected, Scan, Stats, MAX_BEAMS, MAX_REPLY_FRAME,
 };
 
 /// The model a board runs, behind the generated module's `predict`.
@@ -420,7 +420,9 @@ impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
                 sensor_beams: u16::try_from(SENSOR_BEAMS).unwrap_or(u16::MAX),
             },
             HostMessage::GetStats => DeviceMessage::Stats(self.stats),
-            HostMessage::GetActuator => DeviceMessage::Actuator(self.actuator_state(clock.now_us())),
+            HostMessage::GetActuator => {
+                DeviceMessage::Actuator(self.actuator_state(clock.now_us()))
+            }
             HostMessage::Scan(scan) => self.reply_to_scan(&scan, clock),
         })
     }
@@ -429,7 +431,11 @@ impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
         let watchdog = self.mapper.watchdog(now_us);
         ActuatorState {
             now_us,
-            command: if watchdog.is_ok() { self.last_command } else { Command::NEUTRAL },
+            command: if watchdog.is_ok() {
+                self.last_command
+            } else {
+                Command::NEUTRAL
+            },
             fail_safe: fail_safe_code_of(watchdog.err().as_ref()),
             last_scan_us: self.last_scan_us.unwrap_or(u64::MAX),
         }
@@ -447,7 +453,8 @@ impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
         }
         let start_us = clock.now_us();
         let outputs = self.model.predict(&self.input);
-        let inference_us = u32::try_from(clock.now_us().saturating_sub(start_us)).unwrap_or(u32::MAX);
+        let inference_us =
+            u32::try_from(clock.now_us().saturating_sub(start_us)).unwrap_or(u32::MAX);
         let Some([steering_out, speed_out]) = outputs else {
             return reject(&mut self.stats, reject_reason::MODEL);
         };
@@ -500,7 +507,10 @@ impl<M: Model, const SENSOR_BEAMS: usize, const MODEL_BEAMS: usize>
         };
         s.latency_max_us = s.latency_max_us.max(inference_us);
         self.latency_total_us = self.latency_total_us.wrapping_add(u64::from(inference_us));
-        let mean = self.latency_total_us.checked_div(u64::from(s.inferences)).unwrap_or(0);
+        let mean = self
+            .latency_total_us
+            .checked_div(u64::from(s.inferences))
+            .unwrap_or(0);
         s.latency_mean_us = u32::try_from(mean).unwrap_or(u32::MAX);
     }
 }

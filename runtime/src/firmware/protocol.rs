@@ -269,7 +269,11 @@ const fn crc32_table() -> [u32; 256] {
         let mut c = n as u32;
         let mut bit = 0u32;
         while bit < 8 {
-            c = if c & 1 != 0 { CRC32_POLY ^ (c >> 1) } else { c >> 1 };
+            c = if c & 1 != 0 {
+                CRC32_POLY ^ (c >> 1)
+            } else {
+                c >> 1
+            };
             bit = bit.wrapping_add(1);
         }
         table[n] = c;
@@ -345,7 +349,10 @@ impl fmt::Display for EncodeError {
                 write!(f, "a {capacity}-byte buffer is too small for the frame")
             }
             EncodeError::TooManyBeams { beams } => {
-                write!(f, "a scan of {beams} beams is over the protocol's {MAX_BEAMS}")
+                write!(
+                    f,
+                    "a scan of {beams} beams is over the protocol's {MAX_BEAMS}"
+                )
             }
             EncodeError::NameTooLong { len } => {
                 write!(f, "a model name of {len} bytes is over {MODEL_NAME_MAX}")
@@ -392,7 +399,10 @@ impl<'a> FrameWriter<'a> {
 
     fn put(&mut self, at: usize, byte: u8) -> Result<(), EncodeError> {
         let capacity = self.out.len();
-        let slot = self.out.get_mut(at).ok_or(EncodeError::BufferTooSmall { capacity })?;
+        let slot = self
+            .out
+            .get_mut(at)
+            .ok_or(EncodeError::BufferTooSmall { capacity })?;
         *slot = byte;
         Ok(())
     }
@@ -602,7 +612,10 @@ struct Reader<'a>(&'a [u8]);
 
 impl<'a> Reader<'a> {
     fn take<const N: usize>(&mut self) -> Result<[u8; N], ParseError> {
-        let (head, rest) = self.0.split_first_chunk::<N>().ok_or(ParseError::BadLength)?;
+        let (head, rest) = self
+            .0
+            .split_first_chunk::<N>()
+            .ok_or(ParseError::BadLength)?;
         self.0 = rest;
         Ok(*head)
     }
@@ -1085,7 +1098,11 @@ impl<'a> HostMessage<'a> {
                     ranges_mm: RangesMm(ranges),
                 })
             }
-            other => return Err(ParseError::UnknownType { message_type: other }),
+            other => {
+                return Err(ParseError::UnknownType {
+                    message_type: other,
+                })
+            }
         };
         r.end()?;
         Ok(message)
@@ -1096,7 +1113,9 @@ impl<'a> HostMessage<'a> {
         match self {
             HostMessage::Hello => FrameWriter::start(out, message_type::HELLO)?.finish(),
             HostMessage::GetStats => FrameWriter::start(out, message_type::GET_STATS)?.finish(),
-            HostMessage::GetActuator => FrameWriter::start(out, message_type::GET_ACTUATOR)?.finish(),
+            HostMessage::GetActuator => {
+                FrameWriter::start(out, message_type::GET_ACTUATOR)?.finish()
+            }
             HostMessage::Scan(scan) => {
                 let mut w = start_scan(out, &scan.header, scan.ranges_mm.len())?;
                 w.bytes(scan.ranges_mm.0)?;
@@ -1106,7 +1125,11 @@ impl<'a> HostMessage<'a> {
     }
 }
 
-fn start_scan<'o>(out: &'o mut [u8], h: &ScanHeader, beams: usize) -> Result<FrameWriter<'o>, EncodeError> {
+fn start_scan<'o>(
+    out: &'o mut [u8],
+    h: &ScanHeader,
+    beams: usize,
+) -> Result<FrameWriter<'o>, EncodeError> {
     let count = u16::try_from(beams)
         .ok()
         .filter(|_| beams <= MAX_BEAMS)
@@ -1123,7 +1146,11 @@ fn start_scan<'o>(out: &'o mut [u8], h: &ScanHeader, beams: usize) -> Result<Fra
 
 /// Writes a `Scan` frame from a header and ranges in millimetres into `out` (a [`MAX_FRAME`]
 /// buffer always suffices); returns the frame's length. The host side's main encoder.
-pub fn encode_scan(header: &ScanHeader, ranges_mm: &[u16], out: &mut [u8]) -> Result<usize, EncodeError> {
+pub fn encode_scan(
+    header: &ScanHeader,
+    ranges_mm: &[u16],
+    out: &mut [u8],
+) -> Result<usize, EncodeError> {
     let mut w = start_scan(out, header, ranges_mm.len())?;
     ranges_mm.iter().try_for_each(|&mm| w.u16(mm))?;
     w.finish()
@@ -1221,7 +1248,8 @@ impl DeviceMessage {
                 if name_len > MODEL_NAME_MAX {
                     return Err(ParseError::BadValue);
                 }
-                let name = core::str::from_utf8(r.slice(name_len)?).map_err(|_| ParseError::BadValue)?;
+                let name =
+                    core::str::from_utf8(r.slice(name_len)?).map_err(|_| ParseError::BadValue)?;
                 DeviceMessage::ModelInfo {
                     info: ModelInfo {
                         source_sha256,
@@ -1271,7 +1299,11 @@ impl DeviceMessage {
                 fail_safe: r.u8()?,
                 last_scan_us: r.u64()?,
             }),
-            other => return Err(ParseError::UnknownType { message_type: other }),
+            other => {
+                return Err(ParseError::UnknownType {
+                    message_type: other,
+                })
+            }
         };
         r.end()?;
         Ok(message)
