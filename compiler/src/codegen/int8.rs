@@ -12,7 +12,7 @@ use super::helpers::{f32_literal, i32_vector, int_literal, int_vector, usize_lit
 use super::{const_ident, ident, math, CodegenError, WeightsFile};
 use crate::ir::Activation;
 use crate::plan::{ArenaPlan, ArenaStep};
-use crate::quantize::fixed::F64_SIGNIFICANT_BITS;
+use crate::quantize::fixed::{SplitMultiplier, F64_SIGNIFICANT_BITS, SPLIT_ACC_MAX, SPLIT_PIECE_BITS};
 use crate::quantize::{QKind, QLayer, Requantization, ScaleOrigin, INT8_CODES, Q15_ONE};
 
 /// Scratch, entry points, every layer and the integer kernels; the weight matrices go into
@@ -22,7 +22,9 @@ pub(super) fn emit_body(plan: &ArenaPlan, names: &[String], weights: &mut Weight
     let entry = emit_entry_points(plan, names);
     let layers = plan.steps.iter().map(|step| emit_layer(&plan.graph.layers[step.layer], step, &names[step.layer], weights)).collect::<Result<Vec<_>, _>>()?;
     let uses = |rule: Requantization| plan.graph.layers.iter().any(|l| l.requantization == rule);
-    let fixed = emit_fixed_point(uses(Requantization::Gemmlowp));
+    let split = plan.graph.layers.iter().any(uses_split);
+    let wide = plan.graph.layers.iter().any(|l| l.requantization == Requantization::Gemmlowp && !uses_split(l));
+    let fixed = emit_fixed_point(wide, split);
     let exact = uses(Requantization::RoundedDouble).then(emit_exact_f64_rounding);
     let tanh = (plan.graph.output_activation == Activation::Tanh && plan.graph.activation_output.is_none()).then(math::emit_tanh);
     Ok(quote! {
@@ -406,9 +408,22 @@ fn emit_requantization(layer: &QLayer, name: &str) -> Result<(TokenStream, Token
     let [zero_point, clamp_min, clamp_max, out_channels] = ["OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS"].map(|what| const_ident(name, what));
     Ok(match layer.requantization {
         Requantization::Gemmlowp => {
-            let [multiplier, shift] = ["MULTIPLIER", "SHIFT"].map(|what| const_ident(name, what));
+            let [multiplier, shift, split] = ["MULTIPLIER", "SHIFT", "SPLIT_MULTIPLIER"].map(|what| const_ident(name, what));
             let multipliers = i32_vector(&layer.requant.iter().map(|r| r.multiplier).collect::<Vec<_>>());
             let shifts = i32_vector(&layer.requant.iter().map(|r| r.shift).collect::<Vec<_>>());
+            if uses_split(layer) {
+                return Ok((
+                    quote! {
+                        /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+                        const #multiplier: [i32; #out_channels] = #multipliers;
+                        const #shift: [i32; #out_channels] = #shifts;
+                        /// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+                        /// [`SPLIT_ACC_MAX`], which the compiler checked).
+                        static #split: [SplitMultiplier; #out_channels] = split_multipliers(&#multiplier, &#shift);
+                    },
+                    quote! { requantize_split(acc, &#split[c], #zero_point, #clamp_min, #clamp_max) },
+                ));
+            }
             (
                 quote! {
                     /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
@@ -439,8 +454,9 @@ fn emit_requantization(layer: &QLayer, name: &str) -> Result<(TokenStream, Token
     })
 }
 
-fn emit_fixed_point(gemmlowp: bool) -> TokenStream {
+fn emit_fixed_point(gemmlowp: bool, split: bool) -> TokenStream {
     let gemmlowp = gemmlowp.then(emit_gemmlowp);
+    let split = split.then(emit_split);
     quote! {
         /// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
         /// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
@@ -464,6 +480,7 @@ fn emit_fixed_point(gemmlowp: bool) -> TokenStream {
         }
 
         #gemmlowp
+        #split
 
         /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
         /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
@@ -479,6 +496,12 @@ fn emit_fixed_point(gemmlowp: bool) -> TokenStream {
             }
         }
     }
+}
+
+/// Does a gemmlowp layer requantize in 32-bit pieces ([`SplitMultiplier`])? When every channel has
+/// the split form.
+fn uses_split(layer: &QLayer) -> bool {
+    layer.requantization == Requantization::Gemmlowp && layer.requant.iter().all(|&q| SplitMultiplier::new(q).is_some())
 }
 
 /// gemmlowp's requantization (TFLite's `MultiplyByQuantizedMultiplier`).
@@ -513,6 +536,79 @@ fn emit_gemmlowp() -> TokenStream {
             let remainder = x & mask;
             let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
             (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+        }
+    }
+}
+
+/// gemmlowp's requantization for right shifts in 32-bit arithmetic (`SplitMultiplier` in the
+/// compiler, which tests it against the 64-bit form).
+fn emit_split() -> TokenStream {
+    let [bits, acc_max] = [SPLIT_PIECE_BITS, SPLIT_ACC_MAX].map(Literal::u32_unsuffixed);
+    quote! {
+        /// Bits of each multiplier piece in [`SplitMultiplier`].
+        const SPLIT_PIECE_BITS: u32 = #bits;
+        const SPLIT_PIECE_MASK: u32 = (1 << SPLIT_PIECE_BITS) - 1;
+        /// Accumulator magnitudes are clamped to this (2^21 - 1): its products with 11-bit pieces,
+        /// plus carries, stay below 2^32, and every split channel's output saturates int8 there.
+        const SPLIT_ACC_MAX: u32 = #acc_max;
+        /// The bit above which `SplitMultiplier::rounding` and `SplitMultiplier::shift` count.
+        const SPLIT_TOP: u32 = 2 * SPLIT_PIECE_BITS;
+        /// gemmlowp's nudge of the high multiply, 2^30.
+        const HIGH_MUL_NUDGE_BIT: u32 = 30;
+
+        /// One channel's multiplier `M` (Q31) and right shift `r`, as [`requantize_split`] uses them.
+        #[derive(Clone, Copy)]
+        struct SplitMultiplier {
+            /// Bits 0..11, 11..22 and 22..31 of `M`.
+            low: u32,
+            middle: u32,
+            high: u32,
+            /// gemmlowp's rounding terms `2^30 + 2^(30 + r)` (only `2^30` for `r = 0`) over 2^22.
+            rounding: u32,
+            /// `31 + r - 22`.
+            shift: u32,
+        }
+
+        /// [`SplitMultiplier`] of every channel, at compile time.
+        const fn split_multipliers<const N: usize>(multipliers: &[i32; N], shifts: &[i32; N]) -> [SplitMultiplier; N] {
+            let mut split = [SplitMultiplier { low: 0, middle: 0, high: 0, rounding: 0, shift: 0 }; N];
+            let mut c = 0;
+            while c < N {
+                let m = multipliers[c] as u32;
+                let right = (-shifts[c]) as u32;
+                let division = if right > 0 { 1 << (HIGH_MUL_NUDGE_BIT + right - SPLIT_TOP) } else { 0 };
+                split[c] = SplitMultiplier {
+                    low: m & SPLIT_PIECE_MASK,
+                    middle: (m >> SPLIT_PIECE_BITS) & SPLIT_PIECE_MASK,
+                    high: m >> SPLIT_TOP,
+                    rounding: (1 << (HIGH_MUL_NUDGE_BIT - SPLIT_TOP)) + division,
+                    shift: 31 + right - SPLIT_TOP,
+                };
+                c += 1;
+            }
+            split
+        }
+
+        /// gemmlowp's requantization (a right shift `r`) without 64-bit products, which ARMv6-M
+        /// lacks: the high multiply's and the division's roundings are one,
+        /// `|y| = floor((|acc| M + 2^30 - [acc < 0] + 2^(30 + r)) / 2^(31 + r))`, summed over the
+        /// three pieces of `M` with carries; then the zero point and the clamp.
+        #[inline(always)]
+        fn requantize_split(acc: i32, split: &SplitMultiplier, zero_point: i32, min: i32, max: i32) -> i8 {
+            // A ReLU whose floor is the zero point: nothing at or below zero gets above it.
+            if acc <= 0 && zero_point <= min {
+                return min as i8;
+            }
+            let negative = acc < 0;
+            let magnitude = acc.unsigned_abs().min(SPLIT_ACC_MAX);
+            // The `- [acc < 0]`, borrowed through the low pieces.
+            let borrow = if negative { SPLIT_PIECE_MASK } else { 0 };
+            let low = magnitude * split.low + borrow;
+            let middle = magnitude * split.middle + borrow + (low >> SPLIT_PIECE_BITS);
+            let high = magnitude * split.high + split.rounding - negative as u32 + (middle >> SPLIT_PIECE_BITS);
+            let scaled = (high >> split.shift) as i32;
+            let y = if negative { zero_point - scaled } else { zero_point + scaled };
+            (if y < min { min } else if y > max { max } else { y }) as i8
         }
     }
 }

@@ -51,6 +51,71 @@ impl QuantizedMultiplier {
     }
 }
 
+/// Bits of each piece of a multiplier in [`SplitMultiplier`].
+pub const SPLIT_PIECE_BITS: u32 = 11;
+/// Largest accumulator magnitude [`SplitMultiplier`] computes with: a product of it and an 11-bit
+/// piece plus the carries stays below 2^32.
+pub const SPLIT_ACC_MAX: u32 = (1 << 21) - 1;
+/// Largest right shift [`SplitMultiplier`] takes (its rounding term must stay below 2^31).
+pub const SPLIT_MAX_RIGHT_SHIFT: i32 = 20;
+/// Smallest result magnitude that clamps to an int8 limit from any zero point.
+const SATURATED: i64 = 256;
+
+/// [`QuantizedMultiplier::apply`] for a right shift without 64-bit products (ARMv6-M has no
+/// 32x32->64 multiply): gemmlowp's two roundings are one,
+/// `|y| = floor((|acc| M + 2^30 - [acc < 0] + 2^(30 + right)) / 2^(31 + right))` (for `right > 0`;
+/// `2^30 - [acc < 0]` alone for `right = 0`), with `M` in three 11-bit pieces so every partial sum fits
+/// 32 bits for `|acc| <= SPLIT_ACC_MAX`. Larger magnitudes are clamped to that: only multipliers
+/// for which it already gives `|y| >= 256` are split, so the int8 result is the same.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SplitMultiplier {
+    pub low: u32,
+    pub middle: u32,
+    pub high: u32,
+    /// The rounding terms above bit 22: `(2^30 + 2^(30 + right)) / 2^22`.
+    pub rounding: u32,
+    /// `31 + right - 22`.
+    pub shift: u32,
+}
+
+impl SplitMultiplier {
+    /// The split form of `q`, if it has one: a right shift (or none), a positive multiplier, and a
+    /// result that saturates int8 at [`SPLIT_ACC_MAX`].
+    pub fn new(q: QuantizedMultiplier) -> Option<SplitMultiplier> {
+        let right = -q.shift;
+        if q.multiplier <= 0 || !(0..=SPLIT_MAX_RIGHT_SHIFT).contains(&right) {
+            return None;
+        }
+        let m = q.multiplier as u32;
+        let mask = (1 << SPLIT_PIECE_BITS) - 1;
+        let division = if right > 0 { 1u32 << (30 + right - 22) } else { 0 };
+        let split = SplitMultiplier {
+            low: m & mask,
+            middle: (m >> SPLIT_PIECE_BITS) & mask,
+            high: m >> (2 * SPLIT_PIECE_BITS),
+            rounding: (1 << (30 - 22)) + division,
+            shift: (31 + right - 22) as u32,
+        };
+        let at_cap = |negative| (q.apply(if negative { -(SPLIT_ACC_MAX as i32) } else { SPLIT_ACC_MAX as i32 }) as i64).abs();
+        (at_cap(false) >= SATURATED && at_cap(true) >= SATURATED).then_some(split)
+    }
+
+    /// The scaled accumulator, equal to `QuantizedMultiplier::apply` wherever that is below 256 in
+    /// magnitude, and at least 256 in magnitude (same sign) elsewhere. The generated module's
+    /// `requantize_split` is this computation.
+    pub fn apply(self, acc: i32) -> i32 {
+        let negative = acc < 0;
+        let mask = (1 << SPLIT_PIECE_BITS) - 1;
+        let magnitude = acc.unsigned_abs().min(SPLIT_ACC_MAX);
+        let borrow = if negative { mask } else { 0 };
+        let low = magnitude * self.low + borrow;
+        let middle = magnitude * self.middle + borrow + (low >> SPLIT_PIECE_BITS);
+        let high = magnitude * self.high + self.rounding - negative as u32 + (middle >> SPLIT_PIECE_BITS);
+        let scaled = (high >> self.shift) as i32;
+        if negative { -scaled } else { scaled }
+    }
+}
+
 /// A positive f64 factor held exactly as integers, `value = mantissa * 2^-shift`, so that
 /// `round(f64(acc) * value)` (LiteRT's reference FULLY_CONNECTED) can be reproduced without floating
 /// point: the exact product `acc * mantissa` (at most 31 + 53 bits) is rounded to f64's 53
@@ -151,6 +216,39 @@ pub fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The split requantization gives the int8 result of gemmlowp's for every zero point, on a
+    /// sweep of accumulators (all small ones, then a geometric walk to the i32 limits) and of
+    /// multipliers and right shifts around the bundled models' (shift -8..-11) and beyond.
+    #[test]
+    fn split_requantization_matches_gemmlowp_after_the_clamp() {
+        let clamp = |zero_point: i32, y: i32| (zero_point + y).clamp(-128, 127);
+        let mut accs: Vec<i32> = (-70_000..=70_000).collect();
+        let mut a = 70_000i64;
+        while a < i32::MAX as i64 {
+            for v in [a, a + 1, a * 3 / 2] {
+                let v = v.min(i32::MAX as i64) as i32;
+                accs.extend([v, -v]);
+            }
+            a = a * 9 / 8;
+        }
+        accs.push(i32::MIN);
+        let mut checked = 0;
+        for real in [0.9, 0.51, 3.1e-1, 0.75e-2, 1.3e-3, 2.01e-3, 7.77e-4, 4.4e-4, 1.9e-4, 6.1e-5, 2.4e-5, 1e-6] {
+            let q = QuantizedMultiplier::from_real(real);
+            let Some(split) = SplitMultiplier::new(q) else { continue };
+            checked += 1;
+            for &acc in &accs {
+                for zero_point in [-128, -87, 0, 5, 127] {
+                    assert_eq!(clamp(zero_point, split.apply(acc)), clamp(zero_point, q.apply(acc)), "real {real} {q:?} acc {acc} zp {zero_point}");
+                }
+            }
+        }
+        assert!(checked >= 8, "the sweep exercises the split form ({checked} multipliers)");
+        // Left shifts and multipliers that do not saturate at the cap keep the 64-bit form.
+        assert_eq!(SplitMultiplier::new(QuantizedMultiplier::from_real(3.0)), None);
+        assert_eq!(SplitMultiplier::new(QuantizedMultiplier::from_real(1e-9)), None);
+    }
 
     #[test]
     fn high_mul_matches_the_gemmlowp_definition_on_worked_values() {

@@ -240,7 +240,7 @@ static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
     -386515,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1540367428, 1507388736, 1532984156, 1592136183, 1572388843, 1569512865, 1531109542,
     1520951722, 1545744825, 1552449583, 1548586993, 1497821756, 1531632929, 1525519343,
     1532770028, 1544158919, 1565825621, 1568363833, 1695884173, 1559562046, 1531999532,
@@ -279,7 +279,7 @@ static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1565148102, 1546644262, 1570750068, 1529933164, 1515663158, 1564511519, 1585206855,
     1562722091, 1552039226, 1530574056, 1522454595,
 ];
-static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
     -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
     -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
@@ -295,6 +295,12 @@ static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11, -11,
     -11, -11, -11, -11, -11, -11, -11, -11, -11,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+    &DENSE1_MULTIPLIER,
+    &DENSE1_SHIFT,
+);
 const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
@@ -316,10 +322,9 @@ fn dense1(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
                 &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
             );
-        arena[DENSE1_WRITE_AT + c] = requantize(
+        arena[DENSE1_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE1_MULTIPLIER[c],
-            DENSE1_SHIFT[c],
+            &DENSE1_SPLIT_MULTIPLIER[c],
             DENSE1_OUTPUT_ZERO_POINT,
             DENSE1_CLAMP_MIN,
             DENSE1_CLAMP_MAX,
@@ -364,7 +369,7 @@ static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
     -11165, 255419, -105969, 89943, 221898, -25606, -49206, -225359, 74680, -154002, 301802,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1504420124, 1484918566, 1509210616, 1530090462, 1494791532, 1495108678, 1471668722,
     1510743903, 1487623005, 1530859521, 1498234837, 1531186832, 1472632236, 1553498612,
     1499185870, 1466071025, 1497669089, 1532164436, 1504376442, 1509390475, 1542078468,
@@ -403,7 +408,7 @@ static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1469780043, 1478033567, 1457096753, 1662019924, 1499723839, 1507127885, 1468974247,
     1471131961, 1593930240, 1506976811, 1534755545,
 ];
-static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
@@ -416,6 +421,12 @@ static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE2_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE2_OUT_CHANNELS] = split_multipliers(
+    &DENSE2_MULTIPLIER,
+    &DENSE2_SHIFT,
+);
 const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE2_CLAMP_MIN: i32 = -128;
@@ -437,10 +448,9 @@ fn dense2(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
                 &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
             );
-        arena[DENSE2_WRITE_AT + c] = requantize(
+        arena[DENSE2_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE2_MULTIPLIER[c],
-            DENSE2_SHIFT[c],
+            &DENSE2_SPLIT_MULTIPLIER[c],
             DENSE2_OUTPUT_ZERO_POINT,
             DENSE2_CLAMP_MIN,
             DENSE2_CLAMP_MAX,
@@ -462,8 +472,14 @@ static DENSE3_WEIGHT: &[u8] = weights(
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
 static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [-304247, -94351];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [1386260902, 1366526362];
-static DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [-7, -7];
+const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [1386260902, 1366526362];
+const DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [-7, -7];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE3_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE3_OUT_CHANNELS] = split_multipliers(
+    &DENSE3_MULTIPLIER,
+    &DENSE3_SHIFT,
+);
 const DENSE3_OUTPUT_ZERO_POINT: i32 = -76;
 /// Output clamp: int8's range.
 const DENSE3_CLAMP_MIN: i32 = -128;
@@ -485,10 +501,9 @@ fn dense3(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
                 &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
             );
-        arena[DENSE3_WRITE_AT + c] = requantize(
+        arena[DENSE3_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE3_MULTIPLIER[c],
-            DENSE3_SHIFT[c],
+            &DENSE3_SPLIT_MULTIPLIER[c],
             DENSE3_OUTPUT_ZERO_POINT,
             DENSE3_CLAMP_MIN,
             DENSE3_CLAMP_MAX,
@@ -519,43 +534,85 @@ fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
     }
     lanes.iter().sum::<i32>() + tail
 }
-/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+/// Bits of each multiplier piece in [`SplitMultiplier`].
+const SPLIT_PIECE_BITS: u32 = 11;
+const SPLIT_PIECE_MASK: u32 = (1 << SPLIT_PIECE_BITS) - 1;
+/// Accumulator magnitudes are clamped to this (2^21 - 1): its products with 11-bit pieces,
+/// plus carries, stay below 2^32, and every split channel's output saturates int8 there.
+const SPLIT_ACC_MAX: u32 = 2097151;
+/// The bit above which `SplitMultiplier::rounding` and `SplitMultiplier::shift` count.
+const SPLIT_TOP: u32 = 2 * SPLIT_PIECE_BITS;
+/// gemmlowp's nudge of the high multiply, 2^30.
+const HIGH_MUL_NUDGE_BIT: u32 = 30;
+/// One channel's multiplier `M` (Q31) and right shift `r`, as [`requantize_split`] uses them.
+#[derive(Clone, Copy)]
+struct SplitMultiplier {
+    /// Bits 0..11, 11..22 and 22..31 of `M`.
+    low: u32,
+    middle: u32,
+    high: u32,
+    /// gemmlowp's rounding terms `2^30 + 2^(30 + r)` (only `2^30` for `r = 0`) over 2^22.
+    rounding: u32,
+    /// `31 + r - 22`.
+    shift: u32,
+}
+/// [`SplitMultiplier`] of every channel, at compile time.
+const fn split_multipliers<const N: usize>(
+    multipliers: &[i32; N],
+    shifts: &[i32; N],
+) -> [SplitMultiplier; N] {
+    let mut split = [SplitMultiplier {
+        low: 0,
+        middle: 0,
+        high: 0,
+        rounding: 0,
+        shift: 0,
+    }; N];
+    let mut c = 0;
+    while c < N {
+        let m = multipliers[c] as u32;
+        let right = (-shifts[c]) as u32;
+        let division = if right > 0 {
+            1 << (HIGH_MUL_NUDGE_BIT + right - SPLIT_TOP)
+        } else {
+            0
+        };
+        split[c] = SplitMultiplier {
+            low: m & SPLIT_PIECE_MASK,
+            middle: (m >> SPLIT_PIECE_BITS) & SPLIT_PIECE_MASK,
+            high: m >> SPLIT_TOP,
+            rounding: (1 << (HIGH_MUL_NUDGE_BIT - SPLIT_TOP)) + division,
+            shift: 31 + right - SPLIT_TOP,
+        };
+        c += 1;
+    }
+    split
+}
+/// gemmlowp's requantization (a right shift `r`) without 64-bit products, which ARMv6-M
+/// lacks: the high multiply's and the division's roundings are one,
+/// `|y| = floor((|acc| M + 2^30 - [acc < 0] + 2^(30 + r)) / 2^(31 + r))`, summed over the
+/// three pieces of `M` with carries; then the zero point and the clamp.
 #[inline(always)]
-fn requantize(
+fn requantize_split(
     acc: i32,
-    multiplier: i32,
-    shift: i32,
+    split: &SplitMultiplier,
     zero_point: i32,
     min: i32,
     max: i32,
 ) -> i8 {
-    let left = if shift > 0 { shift } else { 0 };
-    let right = if shift > 0 { 0 } else { -shift };
-    let scaled = rounding_divide_by_pot(
-        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
-        right,
-    );
-    let y = scaled + zero_point;
-    (if y < min { min } else if y > max { max } else { y }) as i8
-}
-/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
-/// saturates i32::MIN^2.
-#[inline(always)]
-fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
-    if a == i32::MIN && b == i32::MIN {
-        return i32::MAX;
+    if acc <= 0 && zero_point <= min {
+        return min as i8;
     }
-    let product = a as i64 * b as i64;
-    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
-    ((product + nudge) / (1i64 << 31)) as i32
-}
-/// x / 2^exponent rounded to nearest, ties away from zero.
-#[inline(always)]
-fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
-    let mask = ((1i64 << exponent) - 1) as i32;
-    let remainder = x & mask;
-    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
-    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+    let negative = acc < 0;
+    let magnitude = acc.unsigned_abs().min(SPLIT_ACC_MAX);
+    let borrow = if negative { SPLIT_PIECE_MASK } else { 0 };
+    let low = magnitude * split.low + borrow;
+    let middle = magnitude * split.middle + borrow + (low >> SPLIT_PIECE_BITS);
+    let high = magnitude * split.high + split.rounding - negative as u32
+        + (middle >> SPLIT_PIECE_BITS);
+    let scaled = (high >> split.shift) as i32;
+    let y = if negative { zero_point - scaled } else { zero_point + scaled };
+    (if y < min { min } else if y > max { max } else { y }) as i8
 }
 /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
 /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.

@@ -234,15 +234,21 @@ static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
     37427, 44480, 28846, 2774, 8379, 15515, -5110, -6083, -25464, 11971,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
     1545831297, 1369984599, 1647709314, 1587931557, 1513824717, 1330967098, 1541100684,
     1565312782, 1270753386, 1357781976, 1453851679, 1556408457, 1535005847, 1688405288,
     1511738623, 1595724212, 1501039298, 1554451383, 1547805585, 1597249902, 1396949671,
     1284552377, 1370888345, 1212351735,
 ];
-static CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV1_SPLIT_MULTIPLIER: [SplitMultiplier; CONV1_OUT_CHANNELS] = split_multipliers(
+    &CONV1_MULTIPLIER,
+    &CONV1_SHIFT,
+);
 const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV1_CLAMP_MIN: i32 = -128;
@@ -264,10 +270,9 @@ fn conv1(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV1_BIAS[c]
                 + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV1_MULTIPLIER[c],
-                CONV1_SHIFT[c],
+                &CONV1_SPLIT_MULTIPLIER[c],
                 CONV1_OUTPUT_ZERO_POINT,
                 CONV1_CLAMP_MIN,
                 CONV1_CLAMP_MAX,
@@ -301,7 +306,7 @@ static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
     287213, -173631, 146704, 82510, 35801, 35676, 206157, 60920, 416915, 159144, 61451, -21391,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1340486088, 1397596572, 1241964607, 1231078883, 1335808499, 1110594286, 1104921396,
     1103330230, 1144280658, 1222499301, 1438173844, 1272445954, 1257949030, 1149616120,
     1419107976, 1440284367, 1451571726, 1198115907, 1184015347, 1233907311, 1208019142,
@@ -309,10 +314,16 @@ static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1208667497, 1133729727, 1292067200, 1212007597, 1148034619, 1163107859, 1170559042,
     1143177883,
 ];
-static CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV2_SPLIT_MULTIPLIER: [SplitMultiplier; CONV2_OUT_CHANNELS] = split_multipliers(
+    &CONV2_MULTIPLIER,
+    &CONV2_SHIFT,
+);
 const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
@@ -335,10 +346,9 @@ fn conv2(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV2_BIAS[c]
                 + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV2_MULTIPLIER[c],
-                CONV2_SHIFT[c],
+                &CONV2_SPLIT_MULTIPLIER[c],
                 CONV2_OUTPUT_ZERO_POINT,
                 CONV2_CLAMP_MIN,
                 CONV2_CLAMP_MAX,
@@ -373,7 +383,7 @@ static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
     -128288, -81210, 104479, -56258, -42348, -22301, -30964, -35764, -25954, 46251, 97896, -3744,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1590684970, 1432103178, 1239820985, 1333191334, 1285025989, 1470280276, 1484506964,
     1200637799, 1229537742, 1290013085, 1440581505, 1414567564, 1258953994, 1240771778,
     1216925129, 1305223139, 1212252205, 1300280305, 1151978867, 1385445914, 1272002797,
@@ -382,10 +392,16 @@ static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1182260933, 1355964778, 1232306716, 1229552321, 1210619479, 1261051412, 1324892947,
     1339375754, 1157763347, 1370417245, 1457603699, 1452931169, 1498367336,
 ];
-static CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV3_SPLIT_MULTIPLIER: [SplitMultiplier; CONV3_OUT_CHANNELS] = split_multipliers(
+    &CONV3_MULTIPLIER,
+    &CONV3_SHIFT,
+);
 const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV3_CLAMP_MIN: i32 = -128;
@@ -407,10 +423,9 @@ fn conv3(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV3_BIAS[c]
                 + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV3_MULTIPLIER[c],
-                CONV3_SHIFT[c],
+                &CONV3_SPLIT_MULTIPLIER[c],
                 CONV3_OUTPUT_ZERO_POINT,
                 CONV3_CLAMP_MIN,
                 CONV3_CLAMP_MAX,
@@ -447,7 +462,7 @@ static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
     61595, 107210, -9636, -22522, -44987,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1291782576, 1250135387, 1303974958, 1283039276, 1265932843, 1508517064, 1305045765,
     1264776975, 1351473377, 1349242174, 1351619352, 1256672180, 1609379810, 1268392749,
     1860666035, 1438253330, 1382400011, 1576939503, 1261893959, 1239525549, 1227733776,
@@ -459,11 +474,17 @@ static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1228981427, 1483737177, 1376032105, 1287657396, 1336364366, 1318549732, 1253606283,
     1293045319,
 ];
-static CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV4_SPLIT_MULTIPLIER: [SplitMultiplier; CONV4_OUT_CHANNELS] = split_multipliers(
+    &CONV4_MULTIPLIER,
+    &CONV4_SHIFT,
+);
 const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV4_CLAMP_MIN: i32 = -128;
@@ -485,10 +506,9 @@ fn conv4(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV4_BIAS[c]
                 + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV4_MULTIPLIER[c],
-                CONV4_SHIFT[c],
+                &CONV4_SPLIT_MULTIPLIER[c],
                 CONV4_OUTPUT_ZERO_POINT,
                 CONV4_CLAMP_MIN,
                 CONV4_CLAMP_MAX,
@@ -525,7 +545,7 @@ static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
     -131487, -116348, -29330,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1473731867, 1475590839, 1567032539, 1765142658, 1641360343, 1420496714, 1476984941,
     1489593195, 1540086869, 1554414770, 1466158181, 1453042749, 1894563737, 1684607235,
     1864283776, 1620927278, 1671156573, 1599437550, 1609705650, 1619538953, 1442199168,
@@ -537,11 +557,17 @@ static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1566759496, 1510093544, 1578829479, 1504049378, 1415410578, 1538389310, 1466532660,
     1436967675,
 ];
-static CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV5_SPLIT_MULTIPLIER: [SplitMultiplier; CONV5_OUT_CHANNELS] = split_multipliers(
+    &CONV5_MULTIPLIER,
+    &CONV5_SHIFT,
+);
 const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV5_CLAMP_MIN: i32 = -128;
@@ -563,10 +589,9 @@ fn conv5(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV5_BIAS[c]
                 + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV5_MULTIPLIER[c],
-                CONV5_SHIFT[c],
+                &CONV5_SPLIT_MULTIPLIER[c],
                 CONV5_OUTPUT_ZERO_POINT,
                 CONV5_CLAMP_MIN,
                 CONV5_CLAMP_MAX,
@@ -601,7 +626,7 @@ static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
     82577, 174517, 172894, -280127, 26696, -118015, -49953,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1509493325, 1166031801, 1237899073, 1104643807, 1642611926, 1381075290, 1579630046,
     1712488121, 1462842743, 1263434899, 1144742730, 1511020158, 1106501442, 1468681203,
     1171229710, 1918271505, 1589458150, 1398306622, 1121441624, 1510358932, 1269948432,
@@ -618,13 +643,19 @@ static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1302774912, 1286596022, 1140016557, 1783688286, 1310656514, 1568414999, 1168029706,
     1507838742, 1128457525,
 ];
-static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+    &DENSE1_MULTIPLIER,
+    &DENSE1_SHIFT,
+);
 const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
@@ -646,10 +677,9 @@ fn dense1(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
                 &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
             );
-        arena[DENSE1_WRITE_AT + c] = requantize(
+        arena[DENSE1_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE1_MULTIPLIER[c],
-            DENSE1_SHIFT[c],
+            &DENSE1_SPLIT_MULTIPLIER[c],
             DENSE1_OUTPUT_ZERO_POINT,
             DENSE1_CLAMP_MIN,
             DENSE1_CLAMP_MAX,
@@ -676,7 +706,7 @@ static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
     28418, -153676, 69235, -96506, -64906, -116668, 48256, 152018, -5232, -17369, 3659,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1953952589, 2023599961, 1946028152, 2069507743, 1956002826, 1987362632, 1077231860,
     2084530306, 1152862293, 1105614687, 2073481251, 1895158103, 1976317535, 1984564374,
     1200456931, 2067583740, 1963833284, 2012137604, 1968788660, 1142355706, 2039658932,
@@ -686,11 +716,17 @@ static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1981340939, 1167497357, 2017651135, 2146291507, 2008496321, 1114426427, 1997333494,
     2063990839,
 ];
-static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -8, -9, -8, -8, -9, -9, -9, -9, -8, -9, -9, -9, -9, -8, -9, -9, -9, -9,
     -9, -9, -8, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -8,
     -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE2_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE2_OUT_CHANNELS] = split_multipliers(
+    &DENSE2_MULTIPLIER,
+    &DENSE2_SHIFT,
+);
 const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE2_CLAMP_MIN: i32 = -128;
@@ -712,10 +748,9 @@ fn dense2(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
                 &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
             );
-        arena[DENSE2_WRITE_AT + c] = requantize(
+        arena[DENSE2_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE2_MULTIPLIER[c],
-            DENSE2_SHIFT[c],
+            &DENSE2_SPLIT_MULTIPLIER[c],
             DENSE2_OUTPUT_ZERO_POINT,
             DENSE2_CLAMP_MIN,
             DENSE2_CLAMP_MAX,
@@ -739,13 +774,19 @@ static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
     -7370, -467, -123956, -26979, 92290, 3862, -41468, -3836, 68355, 111146,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
     1404189595, 1397905551, 1401355530, 1472711526, 1380999489, 1468911561, 1484194827,
     1460174993, 1393325481, 1469056898,
 ];
-static DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE3_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE3_OUT_CHANNELS] = split_multipliers(
+    &DENSE3_MULTIPLIER,
+    &DENSE3_SHIFT,
+);
 const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE3_CLAMP_MIN: i32 = -128;
@@ -767,10 +808,9 @@ fn dense3(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
                 &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
             );
-        arena[DENSE3_WRITE_AT + c] = requantize(
+        arena[DENSE3_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE3_MULTIPLIER[c],
-            DENSE3_SHIFT[c],
+            &DENSE3_SPLIT_MULTIPLIER[c],
             DENSE3_OUTPUT_ZERO_POINT,
             DENSE3_CLAMP_MIN,
             DENSE3_CLAMP_MAX,
@@ -792,8 +832,14 @@ static DENSE4_WEIGHT: &[u8] = weights(
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
 static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [-27025, 36761];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1776217064, 1709732883];
-static DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+const DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1776217064, 1709732883];
+const DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE4_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE4_OUT_CHANNELS] = split_multipliers(
+    &DENSE4_MULTIPLIER,
+    &DENSE4_SHIFT,
+);
 const DENSE4_OUTPUT_ZERO_POINT: i32 = -88;
 /// Output clamp: int8's range.
 const DENSE4_CLAMP_MIN: i32 = -128;
@@ -815,10 +861,9 @@ fn dense4(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES],
                 &DENSE4_WEIGHT[c * DENSE4_ROW_LEN..][..DENSE4_ROW_LEN],
             );
-        arena[DENSE4_WRITE_AT + c] = requantize(
+        arena[DENSE4_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE4_MULTIPLIER[c],
-            DENSE4_SHIFT[c],
+            &DENSE4_SPLIT_MULTIPLIER[c],
             DENSE4_OUTPUT_ZERO_POINT,
             DENSE4_CLAMP_MIN,
             DENSE4_CLAMP_MAX,
@@ -849,43 +894,85 @@ fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
     }
     lanes.iter().sum::<i32>() + tail
 }
-/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+/// Bits of each multiplier piece in [`SplitMultiplier`].
+const SPLIT_PIECE_BITS: u32 = 11;
+const SPLIT_PIECE_MASK: u32 = (1 << SPLIT_PIECE_BITS) - 1;
+/// Accumulator magnitudes are clamped to this (2^21 - 1): its products with 11-bit pieces,
+/// plus carries, stay below 2^32, and every split channel's output saturates int8 there.
+const SPLIT_ACC_MAX: u32 = 2097151;
+/// The bit above which `SplitMultiplier::rounding` and `SplitMultiplier::shift` count.
+const SPLIT_TOP: u32 = 2 * SPLIT_PIECE_BITS;
+/// gemmlowp's nudge of the high multiply, 2^30.
+const HIGH_MUL_NUDGE_BIT: u32 = 30;
+/// One channel's multiplier `M` (Q31) and right shift `r`, as [`requantize_split`] uses them.
+#[derive(Clone, Copy)]
+struct SplitMultiplier {
+    /// Bits 0..11, 11..22 and 22..31 of `M`.
+    low: u32,
+    middle: u32,
+    high: u32,
+    /// gemmlowp's rounding terms `2^30 + 2^(30 + r)` (only `2^30` for `r = 0`) over 2^22.
+    rounding: u32,
+    /// `31 + r - 22`.
+    shift: u32,
+}
+/// [`SplitMultiplier`] of every channel, at compile time.
+const fn split_multipliers<const N: usize>(
+    multipliers: &[i32; N],
+    shifts: &[i32; N],
+) -> [SplitMultiplier; N] {
+    let mut split = [SplitMultiplier {
+        low: 0,
+        middle: 0,
+        high: 0,
+        rounding: 0,
+        shift: 0,
+    }; N];
+    let mut c = 0;
+    while c < N {
+        let m = multipliers[c] as u32;
+        let right = (-shifts[c]) as u32;
+        let division = if right > 0 {
+            1 << (HIGH_MUL_NUDGE_BIT + right - SPLIT_TOP)
+        } else {
+            0
+        };
+        split[c] = SplitMultiplier {
+            low: m & SPLIT_PIECE_MASK,
+            middle: (m >> SPLIT_PIECE_BITS) & SPLIT_PIECE_MASK,
+            high: m >> SPLIT_TOP,
+            rounding: (1 << (HIGH_MUL_NUDGE_BIT - SPLIT_TOP)) + division,
+            shift: 31 + right - SPLIT_TOP,
+        };
+        c += 1;
+    }
+    split
+}
+/// gemmlowp's requantization (a right shift `r`) without 64-bit products, which ARMv6-M
+/// lacks: the high multiply's and the division's roundings are one,
+/// `|y| = floor((|acc| M + 2^30 - [acc < 0] + 2^(30 + r)) / 2^(31 + r))`, summed over the
+/// three pieces of `M` with carries; then the zero point and the clamp.
 #[inline(always)]
-fn requantize(
+fn requantize_split(
     acc: i32,
-    multiplier: i32,
-    shift: i32,
+    split: &SplitMultiplier,
     zero_point: i32,
     min: i32,
     max: i32,
 ) -> i8 {
-    let left = if shift > 0 { shift } else { 0 };
-    let right = if shift > 0 { 0 } else { -shift };
-    let scaled = rounding_divide_by_pot(
-        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
-        right,
-    );
-    let y = scaled + zero_point;
-    (if y < min { min } else if y > max { max } else { y }) as i8
-}
-/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
-/// saturates i32::MIN^2.
-#[inline(always)]
-fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
-    if a == i32::MIN && b == i32::MIN {
-        return i32::MAX;
+    if acc <= 0 && zero_point <= min {
+        return min as i8;
     }
-    let product = a as i64 * b as i64;
-    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
-    ((product + nudge) / (1i64 << 31)) as i32
-}
-/// x / 2^exponent rounded to nearest, ties away from zero.
-#[inline(always)]
-fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
-    let mask = ((1i64 << exponent) - 1) as i32;
-    let remainder = x & mask;
-    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
-    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+    let negative = acc < 0;
+    let magnitude = acc.unsigned_abs().min(SPLIT_ACC_MAX);
+    let borrow = if negative { SPLIT_PIECE_MASK } else { 0 };
+    let low = magnitude * split.low + borrow;
+    let middle = magnitude * split.middle + borrow + (low >> SPLIT_PIECE_BITS);
+    let high = magnitude * split.high + split.rounding - negative as u32
+        + (middle >> SPLIT_PIECE_BITS);
+    let scaled = (high >> split.shift) as i32;
+    let y = if negative { zero_point - scaled } else { zero_point + scaled };
+    (if y < min { min } else if y > max { max } else { y }) as i8
 }
 /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
 /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.

@@ -268,15 +268,21 @@ static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
     37432, 44545, 28871, 2683, 8275, 15533, -5001, -6084, -25470, 12000,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
     1545831297, 1369984599, 1647709314, 1587931557, 1513824717, 1330967098, 1541100684,
     1565312782, 1270753386, 1357781976, 1453851679, 1556408457, 1535005847, 1688405288,
     1511738623, 1595724212, 1501039298, 1554451383, 1547805585, 1597249902, 1396949671,
     1284552377, 1370888345, 1212351735,
 ];
-static CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV1_SPLIT_MULTIPLIER: [SplitMultiplier; CONV1_OUT_CHANNELS] = split_multipliers(
+    &CONV1_MULTIPLIER,
+    &CONV1_SHIFT,
+);
 const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV1_CLAMP_MIN: i32 = -128;
@@ -298,10 +304,9 @@ fn conv1(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV1_BIAS[c]
                 + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV1_MULTIPLIER[c],
-                CONV1_SHIFT[c],
+                &CONV1_SPLIT_MULTIPLIER[c],
                 CONV1_OUTPUT_ZERO_POINT,
                 CONV1_CLAMP_MIN,
                 CONV1_CLAMP_MAX,
@@ -335,7 +340,7 @@ static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
     287099, -173645, 146658, 82537, 35774, 35656, 206088, 61009, 417053, 159068, 61559, -21372,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1340486175, 1397596662, 1241964688, 1231078962, 1335808586, 1110594358, 1104921467,
     1103330302, 1144280732, 1222499380, 1438173937, 1272446036, 1257949111, 1149616195,
     1419108068, 1440284460, 1451571820, 1198115985, 1184015423, 1233907391, 1208019220,
@@ -343,10 +348,16 @@ static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1208667575, 1133729801, 1292067283, 1212007675, 1148034693, 1163107934, 1170559118,
     1143177957,
 ];
-static CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV2_SPLIT_MULTIPLIER: [SplitMultiplier; CONV2_OUT_CHANNELS] = split_multipliers(
+    &CONV2_MULTIPLIER,
+    &CONV2_SHIFT,
+);
 const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
@@ -369,10 +380,9 @@ fn conv2(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV2_BIAS[c]
                 + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV2_MULTIPLIER[c],
-                CONV2_SHIFT[c],
+                &CONV2_SPLIT_MULTIPLIER[c],
                 CONV2_OUTPUT_ZERO_POINT,
                 CONV2_CLAMP_MIN,
                 CONV2_CLAMP_MAX,
@@ -407,7 +417,7 @@ static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
     -128244, -81268, 104538, -56275, -42230, -22247, -30906, -35693, -26034, 46143, 97869, -3876,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1590684973, 1432103180, 1239820987, 1333191336, 1285025991, 1470280279, 1484506967,
     1200637801, 1229537744, 1290013087, 1440581507, 1414567566, 1258953996, 1240771780,
     1216925131, 1305223141, 1212252207, 1300280307, 1151978869, 1385445916, 1272002799,
@@ -416,10 +426,16 @@ static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1182260935, 1355964781, 1232306719, 1229552323, 1210619481, 1261051414, 1324892949,
     1339375756, 1157763349, 1370417248, 1457603702, 1452931172, 1498367339,
 ];
-static CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV3_SPLIT_MULTIPLIER: [SplitMultiplier; CONV3_OUT_CHANNELS] = split_multipliers(
+    &CONV3_MULTIPLIER,
+    &CONV3_SHIFT,
+);
 const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV3_CLAMP_MIN: i32 = -128;
@@ -441,10 +457,9 @@ fn conv3(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV3_BIAS[c]
                 + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV3_MULTIPLIER[c],
-                CONV3_SHIFT[c],
+                &CONV3_SPLIT_MULTIPLIER[c],
                 CONV3_OUTPUT_ZERO_POINT,
                 CONV3_CLAMP_MIN,
                 CONV3_CLAMP_MAX,
@@ -481,7 +496,7 @@ static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
     61714, 107169, -9569, -22535, -45154,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1291782306, 1250135126, 1303974686, 1283039008, 1265932579, 1508516749, 1305045493,
     1264776711, 1351473095, 1349241893, 1351619070, 1256671918, 1609379474, 1268392484,
     1860665647, 1438253030, 1382399722, 1576939174, 1261893696, 1239525290, 1227733520,
@@ -493,11 +508,17 @@ static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1228981171, 1483736868, 1376031818, 1287657128, 1336364087, 1318549457, 1253606022,
     1293045049,
 ];
-static CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV4_SPLIT_MULTIPLIER: [SplitMultiplier; CONV4_OUT_CHANNELS] = split_multipliers(
+    &CONV4_MULTIPLIER,
+    &CONV4_SHIFT,
+);
 const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV4_CLAMP_MIN: i32 = -128;
@@ -519,10 +540,9 @@ fn conv4(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV4_BIAS[c]
                 + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV4_MULTIPLIER[c],
-                CONV4_SHIFT[c],
+                &CONV4_SPLIT_MULTIPLIER[c],
                 CONV4_OUTPUT_ZERO_POINT,
                 CONV4_CLAMP_MIN,
                 CONV4_CLAMP_MAX,
@@ -559,7 +579,7 @@ static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
     -131335, -116169, -29374,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1473731937, 1475590910, 1567032614, 1765142742, 1641360421, 1420496782, 1476985012,
     1489593266, 1540086943, 1554414845, 1466158251, 1453042819, 1894563828, 1684607316,
     1864283865, 1620927355, 1671156653, 1599437626, 1609705727, 1619539030, 1442199237,
@@ -571,11 +591,17 @@ static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1566759571, 1510093616, 1578829554, 1504049450, 1415410646, 1538389383, 1466532730,
     1436967744,
 ];
-static CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV5_SPLIT_MULTIPLIER: [SplitMultiplier; CONV5_OUT_CHANNELS] = split_multipliers(
+    &CONV5_MULTIPLIER,
+    &CONV5_SHIFT,
+);
 const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV5_CLAMP_MIN: i32 = -128;
@@ -597,10 +623,9 @@ fn conv5(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV5_BIAS[c]
                 + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV5_MULTIPLIER[c],
-                CONV5_SHIFT[c],
+                &CONV5_SPLIT_MULTIPLIER[c],
                 CONV5_OUTPUT_ZERO_POINT,
                 CONV5_CLAMP_MIN,
                 CONV5_CLAMP_MAX,
@@ -635,7 +660,7 @@ static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
     82448, 174251, 172664, -280082, 26745, -117915, -50368,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1509493890, 1166032238, 1237899536, 1104644220, 1642612540, 1381075807, 1579630637,
     1712488762, 1462843291, 1263435372, 1144743159, 1511020723, 1106501856, 1468681752,
     1171230148, 1918272222, 1589458744, 1398307145, 1121442044, 1510359497, 1269948907,
@@ -652,13 +677,19 @@ static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1302775399, 1286596503, 1140016984, 1783688953, 1310657004, 1568415586, 1168030143,
     1507839306, 1128457947,
 ];
-static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+    &DENSE1_MULTIPLIER,
+    &DENSE1_SHIFT,
+);
 const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
@@ -680,10 +711,9 @@ fn dense1(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
                 &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
             );
-        arena[DENSE1_WRITE_AT + c] = requantize(
+        arena[DENSE1_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE1_MULTIPLIER[c],
-            DENSE1_SHIFT[c],
+            &DENSE1_SPLIT_MULTIPLIER[c],
             DENSE1_OUTPUT_ZERO_POINT,
             DENSE1_CLAMP_MIN,
             DENSE1_CLAMP_MAX,
@@ -710,7 +740,7 @@ static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
     28186, -153708, 69317, -96411, -64922, -116763, 48212, 152119, -5377, -17651, 3464,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1953952668, 2023600043, 1946028231, 2069507827, 1956002906, 1987362712, 1077231904,
     2084530391, 1152862340, 1105614732, 2073481335, 1895158180, 1976317615, 1984564455,
     1200456980, 2067583824, 1963833364, 2012137685, 1968788740, 1142355752, 2039659015,
@@ -720,11 +750,17 @@ static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1981341020, 1167497405, 2017651217, 2146291595, 2008496403, 1114426472, 1997333575,
     2063990923,
 ];
-static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -8, -9, -8, -8, -9, -9, -9, -9, -8, -9, -9, -9, -9, -8, -9, -9, -9, -9,
     -9, -9, -8, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -8,
     -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE2_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE2_OUT_CHANNELS] = split_multipliers(
+    &DENSE2_MULTIPLIER,
+    &DENSE2_SHIFT,
+);
 const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE2_CLAMP_MIN: i32 = -128;
@@ -746,10 +782,9 @@ fn dense2(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
                 &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
             );
-        arena[DENSE2_WRITE_AT + c] = requantize(
+        arena[DENSE2_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE2_MULTIPLIER[c],
-            DENSE2_SHIFT[c],
+            &DENSE2_SPLIT_MULTIPLIER[c],
             DENSE2_OUTPUT_ZERO_POINT,
             DENSE2_CLAMP_MIN,
             DENSE2_CLAMP_MAX,
@@ -773,13 +808,19 @@ static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
     -7476, -560, -123978, -26839, 92218, 3815, -41579, -3881, 68510, 111101,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
     1404189145, 1397905103, 1401355081, 1472711054, 1380999047, 1468911090, 1484194352,
     1460174525, 1393325035, 1469056427,
 ];
-static DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE3_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE3_OUT_CHANNELS] = split_multipliers(
+    &DENSE3_MULTIPLIER,
+    &DENSE3_SHIFT,
+);
 const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE3_CLAMP_MIN: i32 = -128;
@@ -801,10 +842,9 @@ fn dense3(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
                 &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
             );
-        arena[DENSE3_WRITE_AT + c] = requantize(
+        arena[DENSE3_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE3_MULTIPLIER[c],
-            DENSE3_SHIFT[c],
+            &DENSE3_SPLIT_MULTIPLIER[c],
             DENSE3_OUTPUT_ZERO_POINT,
             DENSE3_CLAMP_MIN,
             DENSE3_CLAMP_MAX,
@@ -826,8 +866,14 @@ static DENSE4_WEIGHT: &[u8] = weights(
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
 static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [-26988, 36821];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1776217064, 1709732883];
-static DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+const DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1776217064, 1709732883];
+const DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE4_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE4_OUT_CHANNELS] = split_multipliers(
+    &DENSE4_MULTIPLIER,
+    &DENSE4_SHIFT,
+);
 const DENSE4_OUTPUT_ZERO_POINT: i32 = -88;
 /// Output clamp: int8's range.
 const DENSE4_CLAMP_MIN: i32 = -128;
@@ -849,10 +895,9 @@ fn dense4(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES],
                 &DENSE4_WEIGHT[c * DENSE4_ROW_LEN..][..DENSE4_ROW_LEN],
             );
-        arena[DENSE4_WRITE_AT + c] = requantize(
+        arena[DENSE4_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE4_MULTIPLIER[c],
-            DENSE4_SHIFT[c],
+            &DENSE4_SPLIT_MULTIPLIER[c],
             DENSE4_OUTPUT_ZERO_POINT,
             DENSE4_CLAMP_MIN,
             DENSE4_CLAMP_MAX,
@@ -883,43 +928,85 @@ fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
     }
     lanes.iter().sum::<i32>() + tail
 }
-/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+/// Bits of each multiplier piece in [`SplitMultiplier`].
+const SPLIT_PIECE_BITS: u32 = 11;
+const SPLIT_PIECE_MASK: u32 = (1 << SPLIT_PIECE_BITS) - 1;
+/// Accumulator magnitudes are clamped to this (2^21 - 1): its products with 11-bit pieces,
+/// plus carries, stay below 2^32, and every split channel's output saturates int8 there.
+const SPLIT_ACC_MAX: u32 = 2097151;
+/// The bit above which `SplitMultiplier::rounding` and `SplitMultiplier::shift` count.
+const SPLIT_TOP: u32 = 2 * SPLIT_PIECE_BITS;
+/// gemmlowp's nudge of the high multiply, 2^30.
+const HIGH_MUL_NUDGE_BIT: u32 = 30;
+/// One channel's multiplier `M` (Q31) and right shift `r`, as [`requantize_split`] uses them.
+#[derive(Clone, Copy)]
+struct SplitMultiplier {
+    /// Bits 0..11, 11..22 and 22..31 of `M`.
+    low: u32,
+    middle: u32,
+    high: u32,
+    /// gemmlowp's rounding terms `2^30 + 2^(30 + r)` (only `2^30` for `r = 0`) over 2^22.
+    rounding: u32,
+    /// `31 + r - 22`.
+    shift: u32,
+}
+/// [`SplitMultiplier`] of every channel, at compile time.
+const fn split_multipliers<const N: usize>(
+    multipliers: &[i32; N],
+    shifts: &[i32; N],
+) -> [SplitMultiplier; N] {
+    let mut split = [SplitMultiplier {
+        low: 0,
+        middle: 0,
+        high: 0,
+        rounding: 0,
+        shift: 0,
+    }; N];
+    let mut c = 0;
+    while c < N {
+        let m = multipliers[c] as u32;
+        let right = (-shifts[c]) as u32;
+        let division = if right > 0 {
+            1 << (HIGH_MUL_NUDGE_BIT + right - SPLIT_TOP)
+        } else {
+            0
+        };
+        split[c] = SplitMultiplier {
+            low: m & SPLIT_PIECE_MASK,
+            middle: (m >> SPLIT_PIECE_BITS) & SPLIT_PIECE_MASK,
+            high: m >> SPLIT_TOP,
+            rounding: (1 << (HIGH_MUL_NUDGE_BIT - SPLIT_TOP)) + division,
+            shift: 31 + right - SPLIT_TOP,
+        };
+        c += 1;
+    }
+    split
+}
+/// gemmlowp's requantization (a right shift `r`) without 64-bit products, which ARMv6-M
+/// lacks: the high multiply's and the division's roundings are one,
+/// `|y| = floor((|acc| M + 2^30 - [acc < 0] + 2^(30 + r)) / 2^(31 + r))`, summed over the
+/// three pieces of `M` with carries; then the zero point and the clamp.
 #[inline(always)]
-fn requantize(
+fn requantize_split(
     acc: i32,
-    multiplier: i32,
-    shift: i32,
+    split: &SplitMultiplier,
     zero_point: i32,
     min: i32,
     max: i32,
 ) -> i8 {
-    let left = if shift > 0 { shift } else { 0 };
-    let right = if shift > 0 { 0 } else { -shift };
-    let scaled = rounding_divide_by_pot(
-        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
-        right,
-    );
-    let y = scaled + zero_point;
-    (if y < min { min } else if y > max { max } else { y }) as i8
-}
-/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
-/// saturates i32::MIN^2.
-#[inline(always)]
-fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
-    if a == i32::MIN && b == i32::MIN {
-        return i32::MAX;
+    if acc <= 0 && zero_point <= min {
+        return min as i8;
     }
-    let product = a as i64 * b as i64;
-    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
-    ((product + nudge) / (1i64 << 31)) as i32
-}
-/// x / 2^exponent rounded to nearest, ties away from zero.
-#[inline(always)]
-fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
-    let mask = ((1i64 << exponent) - 1) as i32;
-    let remainder = x & mask;
-    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
-    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+    let negative = acc < 0;
+    let magnitude = acc.unsigned_abs().min(SPLIT_ACC_MAX);
+    let borrow = if negative { SPLIT_PIECE_MASK } else { 0 };
+    let low = magnitude * split.low + borrow;
+    let middle = magnitude * split.middle + borrow + (low >> SPLIT_PIECE_BITS);
+    let high = magnitude * split.high + split.rounding - negative as u32
+        + (middle >> SPLIT_PIECE_BITS);
+    let scaled = (high >> split.shift) as i32;
+    let y = if negative { zero_point - scaled } else { zero_point + scaled };
+    (if y < min { min } else if y > max { max } else { y }) as i8
 }
 /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
 /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.

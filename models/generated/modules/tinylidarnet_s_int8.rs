@@ -234,15 +234,21 @@ static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
     41298, 45353, 29392, 953, 10195, 13227, -45832, -13910, -5690, 10446,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
     1573811964, 1479916264, 1660613608, 1603917686, 1547788226, 1349388020, 1583235802,
     1635710594, 1203931542, 1480036258, 1479544697, 1674453780, 1601934915, 1689017628,
     1522429634, 1647925355, 1509897976, 1629717649, 1588263538, 1607845856, 1638144311,
     1297747168, 1598134462, 1233955878,
 ];
-static CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV1_SPLIT_MULTIPLIER: [SplitMultiplier; CONV1_OUT_CHANNELS] = split_multipliers(
+    &CONV1_MULTIPLIER,
+    &CONV1_SHIFT,
+);
 const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV1_CLAMP_MIN: i32 = -128;
@@ -264,10 +270,9 @@ fn conv1(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV1_BIAS[c]
                 + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV1_MULTIPLIER[c],
-                CONV1_SHIFT[c],
+                &CONV1_SPLIT_MULTIPLIER[c],
                 CONV1_OUTPUT_ZERO_POINT,
                 CONV1_CLAMP_MIN,
                 CONV1_CLAMP_MAX,
@@ -301,7 +306,7 @@ static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
     120684, -170135, 146247, 69410, 7393, 85379, 93653, 58548, 221450, 33468, 16837, -147620,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1479967379, 1599923196, 1587188091, 1683216219, 1524680861, 1214540082, 1212005058,
     1261947834, 1714954000, 1646020674, 1756373325, 1546422940, 1453667286, 1550253541,
     1452347857, 1611209257, 1525013650, 1276497616, 1412683541, 1614150870, 1319244563,
@@ -309,10 +314,16 @@ static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1406344658, 1515409359, 1254309036, 1333593579, 1599973789, 1497726595, 1331583357,
     1716259777,
 ];
-static CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV2_SPLIT_MULTIPLIER: [SplitMultiplier; CONV2_OUT_CHANNELS] = split_multipliers(
+    &CONV2_MULTIPLIER,
+    &CONV2_SHIFT,
+);
 const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
@@ -335,10 +346,9 @@ fn conv2(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV2_BIAS[c]
                 + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV2_MULTIPLIER[c],
-                CONV2_SHIFT[c],
+                &CONV2_SPLIT_MULTIPLIER[c],
                 CONV2_OUTPUT_ZERO_POINT,
                 CONV2_CLAMP_MIN,
                 CONV2_CLAMP_MAX,
@@ -373,7 +383,7 @@ static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
     -72850, -1902, 85743, 5729, -133277, -75783, 43688, -100393, 28982, -47374, -5854, 16030,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1408972537, 1500317704, 1297573297, 1283302862, 1298201954, 1379737700, 1336416464,
     1224271430, 1412831337, 1313877776, 1195319256, 1425627371, 1280883692, 1481611903,
     1518997723, 1243296516, 1311575611, 1605802285, 1401767381, 1280564142, 1342511060,
@@ -382,10 +392,16 @@ static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1478756970, 1402556275, 1232586353, 1380647698, 1329497277, 1225762092, 1386491361,
     1515554061, 1473258507, 1740471200, 1243879296, 1469100648, 1545318001,
 ];
-static CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV3_SPLIT_MULTIPLIER: [SplitMultiplier; CONV3_OUT_CHANNELS] = split_multipliers(
+    &CONV3_MULTIPLIER,
+    &CONV3_SHIFT,
+);
 const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV3_CLAMP_MIN: i32 = -128;
@@ -407,10 +423,9 @@ fn conv3(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV3_BIAS[c]
                 + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV3_MULTIPLIER[c],
-                CONV3_SHIFT[c],
+                &CONV3_SPLIT_MULTIPLIER[c],
                 CONV3_OUTPUT_ZERO_POINT,
                 CONV3_CLAMP_MIN,
                 CONV3_CLAMP_MAX,
@@ -447,7 +462,7 @@ static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
     64235, 7517, -137495,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1482647136, 1318023385, 1750878034, 1766102458, 1544024782, 1470565112, 1433159563,
     1381342115, 1529363129, 1457466966, 1320910711, 1538086647, 1544744565, 1303805306,
     1632180758, 1380467046, 1387147825, 1474310541, 1546901469, 1295636362, 1289169390,
@@ -459,11 +474,17 @@ static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1288005027, 1416962872, 1422082445, 1281766815, 1431393752, 1338284706, 1547763166,
     1283496392,
 ];
-static CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV4_SPLIT_MULTIPLIER: [SplitMultiplier; CONV4_OUT_CHANNELS] = split_multipliers(
+    &CONV4_MULTIPLIER,
+    &CONV4_SHIFT,
+);
 const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV4_CLAMP_MIN: i32 = -128;
@@ -485,10 +506,9 @@ fn conv4(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV4_BIAS[c]
                 + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV4_MULTIPLIER[c],
-                CONV4_SHIFT[c],
+                &CONV4_SPLIT_MULTIPLIER[c],
                 CONV4_OUTPUT_ZERO_POINT,
                 CONV4_CLAMP_MIN,
                 CONV4_CLAMP_MAX,
@@ -525,7 +545,7 @@ static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
     -84907, -37994, -27031,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1311352347, 1316119547, 1273892986, 1413470336, 1399765597, 1166967597, 1165566735,
     1210370848, 1373224467, 1478389288, 1566443947, 1290473846, 1231569275, 1217598768,
     1344641089, 1319243429, 1750469611, 1175776859, 1576400168, 1269052086, 1179759878,
@@ -537,11 +557,17 @@ static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1651613412, 1495236892, 1243098882, 1281512158, 1155084703, 1335570247, 1426388522,
     1179914677,
 ];
-static CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV5_SPLIT_MULTIPLIER: [SplitMultiplier; CONV5_OUT_CHANNELS] = split_multipliers(
+    &CONV5_MULTIPLIER,
+    &CONV5_SHIFT,
+);
 const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV5_CLAMP_MIN: i32 = -128;
@@ -563,10 +589,9 @@ fn conv5(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV5_BIAS[c]
                 + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV5_MULTIPLIER[c],
-                CONV5_SHIFT[c],
+                &CONV5_SPLIT_MULTIPLIER[c],
                 CONV5_OUTPUT_ZERO_POINT,
                 CONV5_CLAMP_MIN,
                 CONV5_CLAMP_MAX,
@@ -601,7 +626,7 @@ static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
     8685, -222679, -17763,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1806514330, 1822944144, 1921376155, 1815529289, 2115913875, 2128150879, 1089600150,
     2018180888, 1135628536, 1086940925, 1930579665, 1958387415, 1792419820, 2070755393,
     2033603928, 1890647108, 1815341738, 1991541623, 1982649031, 1978569919, 1811187105,
@@ -618,13 +643,19 @@ static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1135328288, 1808695258, 1935683056, 1820300757, 1968842933, 1820609508, 1916549338,
     1825913787, 1155803788,
 ];
-static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -8, -9, -8, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -8, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -8, -9, -9, -9, -9,
     -9, -9, -9, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+    &DENSE1_MULTIPLIER,
+    &DENSE1_SHIFT,
+);
 const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
@@ -646,10 +677,9 @@ fn dense1(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
                 &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
             );
-        arena[DENSE1_WRITE_AT + c] = requantize(
+        arena[DENSE1_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE1_MULTIPLIER[c],
-            DENSE1_SHIFT[c],
+            &DENSE1_SPLIT_MULTIPLIER[c],
             DENSE1_OUTPUT_ZERO_POINT,
             DENSE1_CLAMP_MIN,
             DENSE1_CLAMP_MAX,
@@ -676,7 +706,7 @@ static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
     14068, 61819, -185458, 37494, -90612, -122245, -125805, 46277, 138223, -25953, -21252, 505,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1348183952, 1348941564, 1354975636, 1322388422, 1345802193, 1356439930, 1399127532,
     1395485103, 1391270430, 1381142206, 1344190956, 1339016863, 1340243142, 1379669340,
     1430662338, 1407855303, 1391411726, 1333631482, 1360972896, 1579321772, 1431369020,
@@ -686,11 +716,17 @@ static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1369346973, 1341944341, 1437375256, 1344768948, 1422882491, 1383962073, 1441117832,
     1359915950,
 ];
-static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE2_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE2_OUT_CHANNELS] = split_multipliers(
+    &DENSE2_MULTIPLIER,
+    &DENSE2_SHIFT,
+);
 const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE2_CLAMP_MIN: i32 = -128;
@@ -712,10 +748,9 @@ fn dense2(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
                 &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
             );
-        arena[DENSE2_WRITE_AT + c] = requantize(
+        arena[DENSE2_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE2_MULTIPLIER[c],
-            DENSE2_SHIFT[c],
+            &DENSE2_SPLIT_MULTIPLIER[c],
             DENSE2_OUTPUT_ZERO_POINT,
             DENSE2_CLAMP_MIN,
             DENSE2_CLAMP_MAX,
@@ -739,13 +774,19 @@ static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
     8238, -3393, -118759, -40743, 81056, 13343, -53791, -19196, 71288, 115851,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
     1308923766, 1281656664, 1323975883, 1305249657, 1322163048, 1301464173, 1314686235,
     1351557535, 1324259584, 1261221791,
 ];
-static DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE3_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE3_OUT_CHANNELS] = split_multipliers(
+    &DENSE3_MULTIPLIER,
+    &DENSE3_SHIFT,
+);
 const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE3_CLAMP_MIN: i32 = -128;
@@ -767,10 +808,9 @@ fn dense3(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
                 &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
             );
-        arena[DENSE3_WRITE_AT + c] = requantize(
+        arena[DENSE3_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE3_MULTIPLIER[c],
-            DENSE3_SHIFT[c],
+            &DENSE3_SPLIT_MULTIPLIER[c],
             DENSE3_OUTPUT_ZERO_POINT,
             DENSE3_CLAMP_MIN,
             DENSE3_CLAMP_MAX,
@@ -792,8 +832,14 @@ static DENSE4_WEIGHT: &[u8] = weights(
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
 static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [-27391, 36471];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1664494957, 1615795468];
-static DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+const DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1664494957, 1615795468];
+const DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE4_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE4_OUT_CHANNELS] = split_multipliers(
+    &DENSE4_MULTIPLIER,
+    &DENSE4_SHIFT,
+);
 const DENSE4_OUTPUT_ZERO_POINT: i32 = -87;
 /// Output clamp: int8's range.
 const DENSE4_CLAMP_MIN: i32 = -128;
@@ -815,10 +861,9 @@ fn dense4(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES],
                 &DENSE4_WEIGHT[c * DENSE4_ROW_LEN..][..DENSE4_ROW_LEN],
             );
-        arena[DENSE4_WRITE_AT + c] = requantize(
+        arena[DENSE4_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE4_MULTIPLIER[c],
-            DENSE4_SHIFT[c],
+            &DENSE4_SPLIT_MULTIPLIER[c],
             DENSE4_OUTPUT_ZERO_POINT,
             DENSE4_CLAMP_MIN,
             DENSE4_CLAMP_MAX,
@@ -849,43 +894,85 @@ fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
     }
     lanes.iter().sum::<i32>() + tail
 }
-/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+/// Bits of each multiplier piece in [`SplitMultiplier`].
+const SPLIT_PIECE_BITS: u32 = 11;
+const SPLIT_PIECE_MASK: u32 = (1 << SPLIT_PIECE_BITS) - 1;
+/// Accumulator magnitudes are clamped to this (2^21 - 1): its products with 11-bit pieces,
+/// plus carries, stay below 2^32, and every split channel's output saturates int8 there.
+const SPLIT_ACC_MAX: u32 = 2097151;
+/// The bit above which `SplitMultiplier::rounding` and `SplitMultiplier::shift` count.
+const SPLIT_TOP: u32 = 2 * SPLIT_PIECE_BITS;
+/// gemmlowp's nudge of the high multiply, 2^30.
+const HIGH_MUL_NUDGE_BIT: u32 = 30;
+/// One channel's multiplier `M` (Q31) and right shift `r`, as [`requantize_split`] uses them.
+#[derive(Clone, Copy)]
+struct SplitMultiplier {
+    /// Bits 0..11, 11..22 and 22..31 of `M`.
+    low: u32,
+    middle: u32,
+    high: u32,
+    /// gemmlowp's rounding terms `2^30 + 2^(30 + r)` (only `2^30` for `r = 0`) over 2^22.
+    rounding: u32,
+    /// `31 + r - 22`.
+    shift: u32,
+}
+/// [`SplitMultiplier`] of every channel, at compile time.
+const fn split_multipliers<const N: usize>(
+    multipliers: &[i32; N],
+    shifts: &[i32; N],
+) -> [SplitMultiplier; N] {
+    let mut split = [SplitMultiplier {
+        low: 0,
+        middle: 0,
+        high: 0,
+        rounding: 0,
+        shift: 0,
+    }; N];
+    let mut c = 0;
+    while c < N {
+        let m = multipliers[c] as u32;
+        let right = (-shifts[c]) as u32;
+        let division = if right > 0 {
+            1 << (HIGH_MUL_NUDGE_BIT + right - SPLIT_TOP)
+        } else {
+            0
+        };
+        split[c] = SplitMultiplier {
+            low: m & SPLIT_PIECE_MASK,
+            middle: (m >> SPLIT_PIECE_BITS) & SPLIT_PIECE_MASK,
+            high: m >> SPLIT_TOP,
+            rounding: (1 << (HIGH_MUL_NUDGE_BIT - SPLIT_TOP)) + division,
+            shift: 31 + right - SPLIT_TOP,
+        };
+        c += 1;
+    }
+    split
+}
+/// gemmlowp's requantization (a right shift `r`) without 64-bit products, which ARMv6-M
+/// lacks: the high multiply's and the division's roundings are one,
+/// `|y| = floor((|acc| M + 2^30 - [acc < 0] + 2^(30 + r)) / 2^(31 + r))`, summed over the
+/// three pieces of `M` with carries; then the zero point and the clamp.
 #[inline(always)]
-fn requantize(
+fn requantize_split(
     acc: i32,
-    multiplier: i32,
-    shift: i32,
+    split: &SplitMultiplier,
     zero_point: i32,
     min: i32,
     max: i32,
 ) -> i8 {
-    let left = if shift > 0 { shift } else { 0 };
-    let right = if shift > 0 { 0 } else { -shift };
-    let scaled = rounding_divide_by_pot(
-        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
-        right,
-    );
-    let y = scaled + zero_point;
-    (if y < min { min } else if y > max { max } else { y }) as i8
-}
-/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
-/// saturates i32::MIN^2.
-#[inline(always)]
-fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
-    if a == i32::MIN && b == i32::MIN {
-        return i32::MAX;
+    if acc <= 0 && zero_point <= min {
+        return min as i8;
     }
-    let product = a as i64 * b as i64;
-    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
-    ((product + nudge) / (1i64 << 31)) as i32
-}
-/// x / 2^exponent rounded to nearest, ties away from zero.
-#[inline(always)]
-fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
-    let mask = ((1i64 << exponent) - 1) as i32;
-    let remainder = x & mask;
-    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
-    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+    let negative = acc < 0;
+    let magnitude = acc.unsigned_abs().min(SPLIT_ACC_MAX);
+    let borrow = if negative { SPLIT_PIECE_MASK } else { 0 };
+    let low = magnitude * split.low + borrow;
+    let middle = magnitude * split.middle + borrow + (low >> SPLIT_PIECE_BITS);
+    let high = magnitude * split.high + split.rounding - negative as u32
+        + (middle >> SPLIT_PIECE_BITS);
+    let scaled = (high >> split.shift) as i32;
+    let y = if negative { zero_point - scaled } else { zero_point + scaled };
+    (if y < min { min } else if y > max { max } else { y }) as i8
 }
 /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
 /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.

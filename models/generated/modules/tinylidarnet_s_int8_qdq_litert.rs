@@ -272,15 +272,21 @@ static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
     41319, 45417, 29399, 983, 10188, 13310, -45936, -13875, -5768, 10564,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
     1573811964, 1479916264, 1660613608, 1603917686, 1547788226, 1349388020, 1583235802,
     1635710594, 1203931542, 1480036258, 1479544697, 1674453780, 1601934915, 1689017628,
     1522429634, 1647925355, 1509897976, 1629717649, 1588263538, 1607845856, 1638144311,
     1297747168, 1598134462, 1233955878,
 ];
-static CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV1_SPLIT_MULTIPLIER: [SplitMultiplier; CONV1_OUT_CHANNELS] = split_multipliers(
+    &CONV1_MULTIPLIER,
+    &CONV1_SHIFT,
+);
 const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV1_CLAMP_MIN: i32 = -128;
@@ -302,10 +308,9 @@ fn conv1(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV1_BIAS[c]
                 + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV1_MULTIPLIER[c],
-                CONV1_SHIFT[c],
+                &CONV1_SPLIT_MULTIPLIER[c],
                 CONV1_OUTPUT_ZERO_POINT,
                 CONV1_CLAMP_MIN,
                 CONV1_CLAMP_MAX,
@@ -339,7 +344,7 @@ static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
     120599, -170166, 146197, 69476, 7226, 85370, 93612, 58602, 221466, 33567, 16801, -147466,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1479967698, 1599923541, 1587188434, 1683216582, 1524681190, 1214540344, 1212005320,
     1261948107, 1714954370, 1646021029, 1756373704, 1546423273, 1453667600, 1550253876,
     1452348170, 1611209605, 1525013979, 1276497892, 1412683846, 1614151218, 1319244847,
@@ -347,10 +352,16 @@ static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1406344961, 1515409686, 1254309307, 1333593867, 1599974134, 1497726918, 1331583644,
     1716260147,
 ];
-static CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV2_SPLIT_MULTIPLIER: [SplitMultiplier; CONV2_OUT_CHANNELS] = split_multipliers(
+    &CONV2_MULTIPLIER,
+    &CONV2_SHIFT,
+);
 const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
@@ -373,10 +384,9 @@ fn conv2(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV2_BIAS[c]
                 + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV2_MULTIPLIER[c],
-                CONV2_SHIFT[c],
+                &CONV2_SPLIT_MULTIPLIER[c],
                 CONV2_OUTPUT_ZERO_POINT,
                 CONV2_CLAMP_MIN,
                 CONV2_CLAMP_MAX,
@@ -411,7 +421,7 @@ static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
     -72949, -1960, 85604, 5722, -133232, -75756, 43693, -100490, 28947, -47269, -6068, 16129,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1408972547, 1500317714, 1297573306, 1283302872, 1298201963, 1379737710, 1336416473,
     1224271438, 1412831347, 1313877785, 1195319265, 1425627381, 1280883701, 1481611913,
     1518997734, 1243296525, 1311575620, 1605802296, 1401767391, 1280564151, 1342511069,
@@ -420,10 +430,16 @@ static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1478756980, 1402556285, 1232586361, 1380647708, 1329497286, 1225762101, 1386491370,
     1515554072, 1473258517, 1740471212, 1243879305, 1469100659, 1545318012,
 ];
-static CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV3_SPLIT_MULTIPLIER: [SplitMultiplier; CONV3_OUT_CHANNELS] = split_multipliers(
+    &CONV3_MULTIPLIER,
+    &CONV3_SHIFT,
+);
 const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV3_CLAMP_MIN: i32 = -128;
@@ -445,10 +461,9 @@ fn conv3(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV3_BIAS[c]
                 + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV3_MULTIPLIER[c],
-                CONV3_SHIFT[c],
+                &CONV3_SPLIT_MULTIPLIER[c],
                 CONV3_OUTPUT_ZERO_POINT,
                 CONV3_CLAMP_MIN,
                 CONV3_CLAMP_MAX,
@@ -485,7 +500,7 @@ static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
     64226, 7551, -137354,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1482646806, 1318023091, 1750877644, 1766102065, 1544024438, 1470564784, 1433159244,
     1381341807, 1529362788, 1457466641, 1320910417, 1538086305, 1544744221, 1303805015,
     1632180394, 1380466738, 1387147516, 1474310212, 1546901124, 1295636073, 1289169102,
@@ -497,11 +512,17 @@ static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1288004740, 1416962557, 1422082128, 1281766529, 1431393433, 1338284408, 1547762821,
     1283496106,
 ];
-static CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV4_SPLIT_MULTIPLIER: [SplitMultiplier; CONV4_OUT_CHANNELS] = split_multipliers(
+    &CONV4_MULTIPLIER,
+    &CONV4_SHIFT,
+);
 const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV4_CLAMP_MIN: i32 = -128;
@@ -523,10 +544,9 @@ fn conv4(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV4_BIAS[c]
                 + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV4_MULTIPLIER[c],
-                CONV4_SHIFT[c],
+                &CONV4_SPLIT_MULTIPLIER[c],
                 CONV4_OUTPUT_ZERO_POINT,
                 CONV4_CLAMP_MIN,
                 CONV4_CLAMP_MAX,
@@ -563,7 +583,7 @@ static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
     2688, -85025, -38192, -26880,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1311352228, 1316119427, 1273892870, 1413470208, 1399765469, 1166967491, 1165566629,
     1210370738, 1373224342, 1478389153, 1566443804, 1290473729, 1231569162, 1217598657,
     1344640967, 1319243309, 1750469452, 1175776752, 1576400025, 1269051970, 1179759771,
@@ -575,11 +595,17 @@ static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1651613262, 1495236756, 1243098769, 1281512042, 1155084598, 1335570125, 1426388392,
     1179914569,
 ];
-static CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV5_SPLIT_MULTIPLIER: [SplitMultiplier; CONV5_OUT_CHANNELS] = split_multipliers(
+    &CONV5_MULTIPLIER,
+    &CONV5_SHIFT,
+);
 const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV5_CLAMP_MIN: i32 = -128;
@@ -601,10 +627,9 @@ fn conv5(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV5_BIAS[c]
                 + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV5_MULTIPLIER[c],
-                CONV5_SHIFT[c],
+                &CONV5_SPLIT_MULTIPLIER[c],
                 CONV5_OUTPUT_ZERO_POINT,
                 CONV5_CLAMP_MIN,
                 CONV5_CLAMP_MAX,
@@ -909,43 +934,85 @@ fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
     }
     lanes.iter().sum::<i32>() + tail
 }
-/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+/// Bits of each multiplier piece in [`SplitMultiplier`].
+const SPLIT_PIECE_BITS: u32 = 11;
+const SPLIT_PIECE_MASK: u32 = (1 << SPLIT_PIECE_BITS) - 1;
+/// Accumulator magnitudes are clamped to this (2^21 - 1): its products with 11-bit pieces,
+/// plus carries, stay below 2^32, and every split channel's output saturates int8 there.
+const SPLIT_ACC_MAX: u32 = 2097151;
+/// The bit above which `SplitMultiplier::rounding` and `SplitMultiplier::shift` count.
+const SPLIT_TOP: u32 = 2 * SPLIT_PIECE_BITS;
+/// gemmlowp's nudge of the high multiply, 2^30.
+const HIGH_MUL_NUDGE_BIT: u32 = 30;
+/// One channel's multiplier `M` (Q31) and right shift `r`, as [`requantize_split`] uses them.
+#[derive(Clone, Copy)]
+struct SplitMultiplier {
+    /// Bits 0..11, 11..22 and 22..31 of `M`.
+    low: u32,
+    middle: u32,
+    high: u32,
+    /// gemmlowp's rounding terms `2^30 + 2^(30 + r)` (only `2^30` for `r = 0`) over 2^22.
+    rounding: u32,
+    /// `31 + r - 22`.
+    shift: u32,
+}
+/// [`SplitMultiplier`] of every channel, at compile time.
+const fn split_multipliers<const N: usize>(
+    multipliers: &[i32; N],
+    shifts: &[i32; N],
+) -> [SplitMultiplier; N] {
+    let mut split = [SplitMultiplier {
+        low: 0,
+        middle: 0,
+        high: 0,
+        rounding: 0,
+        shift: 0,
+    }; N];
+    let mut c = 0;
+    while c < N {
+        let m = multipliers[c] as u32;
+        let right = (-shifts[c]) as u32;
+        let division = if right > 0 {
+            1 << (HIGH_MUL_NUDGE_BIT + right - SPLIT_TOP)
+        } else {
+            0
+        };
+        split[c] = SplitMultiplier {
+            low: m & SPLIT_PIECE_MASK,
+            middle: (m >> SPLIT_PIECE_BITS) & SPLIT_PIECE_MASK,
+            high: m >> SPLIT_TOP,
+            rounding: (1 << (HIGH_MUL_NUDGE_BIT - SPLIT_TOP)) + division,
+            shift: 31 + right - SPLIT_TOP,
+        };
+        c += 1;
+    }
+    split
+}
+/// gemmlowp's requantization (a right shift `r`) without 64-bit products, which ARMv6-M
+/// lacks: the high multiply's and the division's roundings are one,
+/// `|y| = floor((|acc| M + 2^30 - [acc < 0] + 2^(30 + r)) / 2^(31 + r))`, summed over the
+/// three pieces of `M` with carries; then the zero point and the clamp.
 #[inline(always)]
-fn requantize(
+fn requantize_split(
     acc: i32,
-    multiplier: i32,
-    shift: i32,
+    split: &SplitMultiplier,
     zero_point: i32,
     min: i32,
     max: i32,
 ) -> i8 {
-    let left = if shift > 0 { shift } else { 0 };
-    let right = if shift > 0 { 0 } else { -shift };
-    let scaled = rounding_divide_by_pot(
-        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
-        right,
-    );
-    let y = scaled + zero_point;
-    (if y < min { min } else if y > max { max } else { y }) as i8
-}
-/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
-/// saturates i32::MIN^2.
-#[inline(always)]
-fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
-    if a == i32::MIN && b == i32::MIN {
-        return i32::MAX;
+    if acc <= 0 && zero_point <= min {
+        return min as i8;
     }
-    let product = a as i64 * b as i64;
-    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
-    ((product + nudge) / (1i64 << 31)) as i32
-}
-/// x / 2^exponent rounded to nearest, ties away from zero.
-#[inline(always)]
-fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
-    let mask = ((1i64 << exponent) - 1) as i32;
-    let remainder = x & mask;
-    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
-    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+    let negative = acc < 0;
+    let magnitude = acc.unsigned_abs().min(SPLIT_ACC_MAX);
+    let borrow = if negative { SPLIT_PIECE_MASK } else { 0 };
+    let low = magnitude * split.low + borrow;
+    let middle = magnitude * split.middle + borrow + (low >> SPLIT_PIECE_BITS);
+    let high = magnitude * split.high + split.rounding - negative as u32
+        + (middle >> SPLIT_PIECE_BITS);
+    let scaled = (high >> split.shift) as i32;
+    let y = if negative { zero_point - scaled } else { zero_point + scaled };
+    (if y < min { min } else if y > max { max } else { y }) as i8
 }
 /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
 /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.

@@ -268,15 +268,21 @@ static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
     41319, 45417, 29399, 983, 10188, 13310, -45936, -13875, -5768, 10564,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
     1573811964, 1479916264, 1660613608, 1603917686, 1547788226, 1349388020, 1583235802,
     1635710594, 1203931542, 1480036258, 1479544697, 1674453780, 1601934915, 1689017628,
     1522429634, 1647925355, 1509897976, 1629717649, 1588263538, 1607845856, 1638144311,
     1297747168, 1598134462, 1233955878,
 ];
-static CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV1_SPLIT_MULTIPLIER: [SplitMultiplier; CONV1_OUT_CHANNELS] = split_multipliers(
+    &CONV1_MULTIPLIER,
+    &CONV1_SHIFT,
+);
 const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV1_CLAMP_MIN: i32 = -128;
@@ -298,10 +304,9 @@ fn conv1(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV1_BIAS[c]
                 + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV1_MULTIPLIER[c],
-                CONV1_SHIFT[c],
+                &CONV1_SPLIT_MULTIPLIER[c],
                 CONV1_OUTPUT_ZERO_POINT,
                 CONV1_CLAMP_MIN,
                 CONV1_CLAMP_MAX,
@@ -335,7 +340,7 @@ static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
     120599, -170166, 146197, 69476, 7226, 85370, 93612, 58602, 221466, 33567, 16801, -147466,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1479967698, 1599923541, 1587188434, 1683216582, 1524681190, 1214540344, 1212005320,
     1261948107, 1714954370, 1646021029, 1756373704, 1546423273, 1453667600, 1550253876,
     1452348170, 1611209605, 1525013979, 1276497892, 1412683846, 1614151218, 1319244847,
@@ -343,10 +348,16 @@ static CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
     1406344961, 1515409686, 1254309307, 1333593867, 1599974134, 1497726918, 1331583644,
     1716260147,
 ];
-static CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV2_SPLIT_MULTIPLIER: [SplitMultiplier; CONV2_OUT_CHANNELS] = split_multipliers(
+    &CONV2_MULTIPLIER,
+    &CONV2_SHIFT,
+);
 const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
@@ -369,10 +380,9 @@ fn conv2(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV2_BIAS[c]
                 + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV2_MULTIPLIER[c],
-                CONV2_SHIFT[c],
+                &CONV2_SPLIT_MULTIPLIER[c],
                 CONV2_OUTPUT_ZERO_POINT,
                 CONV2_CLAMP_MIN,
                 CONV2_CLAMP_MAX,
@@ -407,7 +417,7 @@ static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
     -72949, -1960, 85604, 5722, -133232, -75756, 43693, -100490, 28947, -47269, -6068, 16129,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1408972547, 1500317714, 1297573306, 1283302872, 1298201963, 1379737710, 1336416473,
     1224271438, 1412831347, 1313877785, 1195319265, 1425627381, 1280883701, 1481611913,
     1518997734, 1243296525, 1311575620, 1605802296, 1401767391, 1280564151, 1342511069,
@@ -416,10 +426,16 @@ static CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
     1478756980, 1402556285, 1232586361, 1380647708, 1329497286, 1225762101, 1386491370,
     1515554072, 1473258517, 1740471212, 1243879305, 1469100659, 1545318012,
 ];
-static CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV3_SPLIT_MULTIPLIER: [SplitMultiplier; CONV3_OUT_CHANNELS] = split_multipliers(
+    &CONV3_MULTIPLIER,
+    &CONV3_SHIFT,
+);
 const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV3_CLAMP_MIN: i32 = -128;
@@ -441,10 +457,9 @@ fn conv3(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV3_BIAS[c]
                 + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV3_MULTIPLIER[c],
-                CONV3_SHIFT[c],
+                &CONV3_SPLIT_MULTIPLIER[c],
                 CONV3_OUTPUT_ZERO_POINT,
                 CONV3_CLAMP_MIN,
                 CONV3_CLAMP_MAX,
@@ -481,7 +496,7 @@ static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
     64226, 7551, -137354,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1482646806, 1318023091, 1750877644, 1766102065, 1544024438, 1470564784, 1433159244,
     1381341807, 1529362788, 1457466641, 1320910417, 1538086305, 1544744221, 1303805015,
     1632180394, 1380466738, 1387147516, 1474310212, 1546901124, 1295636073, 1289169102,
@@ -493,11 +508,17 @@ static CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
     1288004740, 1416962557, 1422082128, 1281766529, 1431393433, 1338284408, 1547762821,
     1283496106,
 ];
-static CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV4_SPLIT_MULTIPLIER: [SplitMultiplier; CONV4_OUT_CHANNELS] = split_multipliers(
+    &CONV4_MULTIPLIER,
+    &CONV4_SHIFT,
+);
 const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV4_CLAMP_MIN: i32 = -128;
@@ -519,10 +540,9 @@ fn conv4(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV4_BIAS[c]
                 + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV4_MULTIPLIER[c],
-                CONV4_SHIFT[c],
+                &CONV4_SPLIT_MULTIPLIER[c],
                 CONV4_OUTPUT_ZERO_POINT,
                 CONV4_CLAMP_MIN,
                 CONV4_CLAMP_MAX,
@@ -559,7 +579,7 @@ static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
     2688, -85025, -38192, -26880,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1311352228, 1316119427, 1273892870, 1413470208, 1399765469, 1166967491, 1165566629,
     1210370738, 1373224342, 1478389153, 1566443804, 1290473729, 1231569162, 1217598657,
     1344640967, 1319243309, 1750469452, 1175776752, 1576400025, 1269051970, 1179759771,
@@ -571,11 +591,17 @@ static CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
     1651613262, 1495236756, 1243098769, 1281512042, 1155084598, 1335570125, 1426388392,
     1179914569,
 ];
-static CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static CONV5_SPLIT_MULTIPLIER: [SplitMultiplier; CONV5_OUT_CHANNELS] = split_multipliers(
+    &CONV5_MULTIPLIER,
+    &CONV5_SHIFT,
+);
 const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV5_CLAMP_MIN: i32 = -128;
@@ -597,10 +623,9 @@ fn conv5(arena: &mut [i8; ARENA_BYTES]) {
         for (c, y) in row.iter_mut().enumerate() {
             let acc = CONV5_BIAS[c]
                 + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
-            *y = requantize(
+            *y = requantize_split(
                 acc,
-                CONV5_MULTIPLIER[c],
-                CONV5_SHIFT[c],
+                &CONV5_SPLIT_MULTIPLIER[c],
                 CONV5_OUTPUT_ZERO_POINT,
                 CONV5_CLAMP_MIN,
                 CONV5_CLAMP_MAX,
@@ -635,7 +660,7 @@ static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
     8320, -222848, -17491,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1806514709, 1822944526, 1921376557, 1815529669, 2115914318, 2128151324, 1089600379,
     2018181311, 1135628774, 1086941153, 1930580069, 1958387825, 1792420195, 2070755827,
     2033604354, 1890647504, 1815342118, 1991542040, 1982649447, 1978570334, 1811187484,
@@ -652,13 +677,19 @@ static DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1135328526, 1808695637, 1935683462, 1820301138, 1968843345, 1820609889, 1916549740,
     1825914170, 1155804030,
 ];
-static DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -8, -9, -8, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -8, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -8, -9, -9, -9, -8, -9, -9, -9, -9,
     -9, -9, -9, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+    &DENSE1_MULTIPLIER,
+    &DENSE1_SHIFT,
+);
 const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
@@ -680,10 +711,9 @@ fn dense1(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
                 &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
             );
-        arena[DENSE1_WRITE_AT + c] = requantize(
+        arena[DENSE1_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE1_MULTIPLIER[c],
-            DENSE1_SHIFT[c],
+            &DENSE1_SPLIT_MULTIPLIER[c],
             DENSE1_OUTPUT_ZERO_POINT,
             DENSE1_CLAMP_MIN,
             DENSE1_CLAMP_MAX,
@@ -710,7 +740,7 @@ static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
     13845, 61846, -185352, 37438, -90602, -122461, -125817, 45971, 137923, -25943, -21418, 493,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1348183792, 1348941405, 1354975476, 1322388265, 1345802034, 1356439769, 1399127366,
     1395484938, 1391270266, 1381142043, 1344190797, 1339016704, 1340242983, 1379669177,
     1430662169, 1407855136, 1391411561, 1333631324, 1360972735, 1579321585, 1431368850,
@@ -720,11 +750,17 @@ static DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
     1369346811, 1341944182, 1437375085, 1344768789, 1422882322, 1383961909, 1441117662,
     1359915789,
 ];
-static DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE2_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE2_OUT_CHANNELS] = split_multipliers(
+    &DENSE2_MULTIPLIER,
+    &DENSE2_SHIFT,
+);
 const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE2_CLAMP_MIN: i32 = -128;
@@ -746,10 +782,9 @@ fn dense2(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
                 &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
             );
-        arena[DENSE2_WRITE_AT + c] = requantize(
+        arena[DENSE2_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE2_MULTIPLIER[c],
-            DENSE2_SHIFT[c],
+            &DENSE2_SPLIT_MULTIPLIER[c],
             DENSE2_OUTPUT_ZERO_POINT,
             DENSE2_CLAMP_MIN,
             DENSE2_CLAMP_MAX,
@@ -773,13 +808,19 @@ static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
     8332, -3452, -118893, -40693, 81007, 13331, -53699, -19272, 71469, 115857,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
     1308923766, 1281656664, 1323975883, 1305249657, 1322163048, 1301464173, 1314686235,
     1351557535, 1324259584, 1261221791,
 ];
-static DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE3_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE3_OUT_CHANNELS] = split_multipliers(
+    &DENSE3_MULTIPLIER,
+    &DENSE3_SHIFT,
+);
 const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE3_CLAMP_MIN: i32 = -128;
@@ -801,10 +842,9 @@ fn dense3(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
                 &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
             );
-        arena[DENSE3_WRITE_AT + c] = requantize(
+        arena[DENSE3_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE3_MULTIPLIER[c],
-            DENSE3_SHIFT[c],
+            &DENSE3_SPLIT_MULTIPLIER[c],
             DENSE3_OUTPUT_ZERO_POINT,
             DENSE3_CLAMP_MIN,
             DENSE3_CLAMP_MAX,
@@ -826,8 +866,14 @@ static DENSE4_WEIGHT: &[u8] = weights(
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
 static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [-27394, 36491];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
-static DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1664495136, 1615795643];
-static DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+const DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [1664495136, 1615795643];
+const DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
+/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
+/// [`SPLIT_ACC_MAX`], which the compiler checked).
+static DENSE4_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE4_OUT_CHANNELS] = split_multipliers(
+    &DENSE4_MULTIPLIER,
+    &DENSE4_SHIFT,
+);
 const DENSE4_OUTPUT_ZERO_POINT: i32 = -87;
 /// Output clamp: int8's range.
 const DENSE4_CLAMP_MIN: i32 = -128;
@@ -849,10 +895,9 @@ fn dense4(arena: &mut [i8; ARENA_BYTES]) {
                 &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES],
                 &DENSE4_WEIGHT[c * DENSE4_ROW_LEN..][..DENSE4_ROW_LEN],
             );
-        arena[DENSE4_WRITE_AT + c] = requantize(
+        arena[DENSE4_WRITE_AT + c] = requantize_split(
             acc,
-            DENSE4_MULTIPLIER[c],
-            DENSE4_SHIFT[c],
+            &DENSE4_SPLIT_MULTIPLIER[c],
             DENSE4_OUTPUT_ZERO_POINT,
             DENSE4_CLAMP_MIN,
             DENSE4_CLAMP_MAX,
@@ -883,43 +928,85 @@ fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
     }
     lanes.iter().sum::<i32>() + tail
 }
-/// `acc * multiplier * 2^(shift - 31)` with gemmlowp rounding, plus the zero point, clamped.
+/// Bits of each multiplier piece in [`SplitMultiplier`].
+const SPLIT_PIECE_BITS: u32 = 11;
+const SPLIT_PIECE_MASK: u32 = (1 << SPLIT_PIECE_BITS) - 1;
+/// Accumulator magnitudes are clamped to this (2^21 - 1): its products with 11-bit pieces,
+/// plus carries, stay below 2^32, and every split channel's output saturates int8 there.
+const SPLIT_ACC_MAX: u32 = 2097151;
+/// The bit above which `SplitMultiplier::rounding` and `SplitMultiplier::shift` count.
+const SPLIT_TOP: u32 = 2 * SPLIT_PIECE_BITS;
+/// gemmlowp's nudge of the high multiply, 2^30.
+const HIGH_MUL_NUDGE_BIT: u32 = 30;
+/// One channel's multiplier `M` (Q31) and right shift `r`, as [`requantize_split`] uses them.
+#[derive(Clone, Copy)]
+struct SplitMultiplier {
+    /// Bits 0..11, 11..22 and 22..31 of `M`.
+    low: u32,
+    middle: u32,
+    high: u32,
+    /// gemmlowp's rounding terms `2^30 + 2^(30 + r)` (only `2^30` for `r = 0`) over 2^22.
+    rounding: u32,
+    /// `31 + r - 22`.
+    shift: u32,
+}
+/// [`SplitMultiplier`] of every channel, at compile time.
+const fn split_multipliers<const N: usize>(
+    multipliers: &[i32; N],
+    shifts: &[i32; N],
+) -> [SplitMultiplier; N] {
+    let mut split = [SplitMultiplier {
+        low: 0,
+        middle: 0,
+        high: 0,
+        rounding: 0,
+        shift: 0,
+    }; N];
+    let mut c = 0;
+    while c < N {
+        let m = multipliers[c] as u32;
+        let right = (-shifts[c]) as u32;
+        let division = if right > 0 {
+            1 << (HIGH_MUL_NUDGE_BIT + right - SPLIT_TOP)
+        } else {
+            0
+        };
+        split[c] = SplitMultiplier {
+            low: m & SPLIT_PIECE_MASK,
+            middle: (m >> SPLIT_PIECE_BITS) & SPLIT_PIECE_MASK,
+            high: m >> SPLIT_TOP,
+            rounding: (1 << (HIGH_MUL_NUDGE_BIT - SPLIT_TOP)) + division,
+            shift: 31 + right - SPLIT_TOP,
+        };
+        c += 1;
+    }
+    split
+}
+/// gemmlowp's requantization (a right shift `r`) without 64-bit products, which ARMv6-M
+/// lacks: the high multiply's and the division's roundings are one,
+/// `|y| = floor((|acc| M + 2^30 - [acc < 0] + 2^(30 + r)) / 2^(31 + r))`, summed over the
+/// three pieces of `M` with carries; then the zero point and the clamp.
 #[inline(always)]
-fn requantize(
+fn requantize_split(
     acc: i32,
-    multiplier: i32,
-    shift: i32,
+    split: &SplitMultiplier,
     zero_point: i32,
     min: i32,
     max: i32,
 ) -> i8 {
-    let left = if shift > 0 { shift } else { 0 };
-    let right = if shift > 0 { 0 } else { -shift };
-    let scaled = rounding_divide_by_pot(
-        saturating_rounding_doubling_high_mul(acc.wrapping_shl(left as u32), multiplier),
-        right,
-    );
-    let y = scaled + zero_point;
-    (if y < min { min } else if y > max { max } else { y }) as i8
-}
-/// High 32 bits of 2ab rounded to nearest (gemmlowp's nudge: ties toward +infinity);
-/// saturates i32::MIN^2.
-#[inline(always)]
-fn saturating_rounding_doubling_high_mul(a: i32, b: i32) -> i32 {
-    if a == i32::MIN && b == i32::MIN {
-        return i32::MAX;
+    if acc <= 0 && zero_point <= min {
+        return min as i8;
     }
-    let product = a as i64 * b as i64;
-    let nudge: i64 = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
-    ((product + nudge) / (1i64 << 31)) as i32
-}
-/// x / 2^exponent rounded to nearest, ties away from zero.
-#[inline(always)]
-fn rounding_divide_by_pot(x: i32, exponent: i32) -> i32 {
-    let mask = ((1i64 << exponent) - 1) as i32;
-    let remainder = x & mask;
-    let threshold = (mask >> 1) + if x < 0 { 1 } else { 0 };
-    (x >> exponent) + if remainder > threshold { 1 } else { 0 }
+    let negative = acc < 0;
+    let magnitude = acc.unsigned_abs().min(SPLIT_ACC_MAX);
+    let borrow = if negative { SPLIT_PIECE_MASK } else { 0 };
+    let low = magnitude * split.low + borrow;
+    let middle = magnitude * split.middle + borrow + (low >> SPLIT_PIECE_BITS);
+    let high = magnitude * split.high + split.rounding - negative as u32
+        + (middle >> SPLIT_PIECE_BITS);
+    let scaled = (high >> split.shift) as i32;
+    let y = if negative { zero_point - scaled } else { zero_point + scaled };
+    (if y < min { min } else if y > max { max } else { y }) as i8
 }
 /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
 /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
