@@ -39,6 +39,7 @@ mod panic;
 mod model;
 
 use core::convert::Infallible;
+use core::mem::MaybeUninit;
 
 use embedded_hal::pwm::SetDutyCycle;
 use embedded_io::{Read, ReadReady};
@@ -147,8 +148,9 @@ impl<D: UartDevice, P: ValidUartPinout<D>> embedded_io::Write for UartTx<D, P> {
 fn main() -> ! {
     // cortex-m-rt turns a `static mut` of the entry function into a `&'static mut` (the entry
     // function runs once): the firmware's scan buffers and the model's scratch live in .bss,
-    // counted in the static RAM, not on the stack.
-    static mut FIRMWARE: Option<PicoFirmware> = None;
+    // counted in the static RAM, not on the stack. `MaybeUninit`, not `Option`: `None` is not
+    // all zeros, which would put the whole buffer into .data (a copy in flash, copied at boot).
+    static mut FIRMWARE: MaybeUninit<PicoFirmware> = MaybeUninit::uninit();
     // Not `Peripherals::take()`: it runs a critical section, and rp2040-hal's (on the SIO
     // spinlocks) has a panic path, `unreachable!` on a CPUID register value other than 0 or 1
     // (`Sio::core`), which the panic check (src/panic.rs) rejects.
@@ -188,7 +190,7 @@ fn main() -> ! {
         // The model's contract does not configure the pipeline: nothing to drive with.
         halt()
     };
-    let firmware = FIRMWARE.insert(firmware);
+    let firmware = FIRMWARE.write(firmware);
 
     // PWM slice 0: a 1 MHz counter wrapping every 20 ms; channel A steers, B is the throttle.
     let mut slices = hal::pwm::Slices::new(pac.PWM, &mut pac.RESETS);

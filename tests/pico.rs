@@ -1,0 +1,307 @@
+//! The `pico` target (`targets/pico/`, Raspberry Pi Pico firmware), built as a user builds it.
+//!
+//! - The template builds as it is in the repository (`cargo build --release`, its committed
+//!   default model `tests/data/models/tiny_cnn.onnx` in int8), without warnings. The release
+//!   build links only if no panic path is left (the template's `src/panic.rs`).
+//! - `examples/pico-l/` is the crate `tinylidar-compile models/tinylidarnet_l.onnx --target pico
+//!   --out DIR` writes today (int8, calibrated on the bundled recorded scans as the CLI does
+//!   without `--scans`), up to the source tree's absolute path, which the committed copy spells
+//!   `../..`; and it builds. Refresh it with `TINYLIDAR_BLESS=1 cargo test --test pico`.
+//! - The size table: the template with each committed generated module of every bundled model
+//!   (`models/*.onnx`; int8 and fp32) in place of its default model, built in release: flash,
+//!   static RAM (`.data` + `.bss` + `.uninit`), the RAM left for the stack, and the worst-case
+//!   stack bound from `main` (the `tinylidar-footprint` tool; the build adds `-Z
+//!   emit-stack-sizes` with `RUSTC_BOOTSTRAP=1`, which adds a non-allocated section and changes
+//!   no code). Each must fit the Pico: flash <= 2 MiB, the stack bound <= the stack reserve that
+//!   memory.x asserts at link time, static RAM + that reserve <= 264 KiB (the link checks this
+//!   too). Print it with `cargo test --test pico -- --nocapture`.
+//!
+//! The crates share one target folder of their own (the running `cargo test` holds the
+//! workspace's build lock), so the HAL and the runtime compile once; each model is a rebuild of
+//! the firmware crate only. They all build a binary `tinylidar-pico` at the same path, so the
+//! builds and reads of it are serialised by [`BUILD`]. Needs the `thumbv6m-none-eabi` target and
+//! the template's dependencies fetched (`.ci/run` does both).
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::Mutex;
+use std::time::Instant;
+
+use tinylidar_compile::{check, codegen, emit, quantize, Quantization};
+use tinylidar_footprint::{Firmware, StackAnalysis};
+
+/// Serialises the builds: they share a target folder and the binary's path in it.
+static BUILD: Mutex<()> = Mutex::new(());
+
+/// The Pico's flash (W25Q16JV) and SRAM.
+const FLASH_BYTES: u64 = 2 * 1024 * 1024;
+const RAM_BYTES: u64 = 264 * 1024;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn build_dir() -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join("targets-build").join("pico")
+}
+
+fn elf() -> PathBuf {
+    build_dir().join("thumbv6m-none-eabi/release/tinylidar-pico")
+}
+
+/// `cargo build --release` in `dir` (the crate's `.cargo/config.toml` applies only when cargo runs
+/// in its folder), or with `stack_sizes`, `cargo rustc --release -- -Z emit-stack-sizes`. The
+/// stderr on failure.
+fn build_release(dir: &Path, stack_sizes: bool) -> Result<String, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut command = Command::new(cargo);
+    if stack_sizes {
+        command.args(["rustc", "--release", "--offline", "--quiet", "--", "-Z", "emit-stack-sizes"]).env("RUSTC_BOOTSTRAP", "1");
+    } else {
+        command.args(["build", "--release", "--offline", "--quiet"]);
+    }
+    let output = command
+        .current_dir(dir)
+        .env("CARGO_TARGET_DIR", build_dir())
+        .env_remove("RUSTFLAGS")
+        .env_remove("CARGO_ENCODED_RUSTFLAGS")
+        .env_remove("CARGO_BUILD_TARGET")
+        .output()
+        .expect("cargo runs");
+    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+    if output.status.success() {
+        Ok(stderr)
+    } else {
+        Err(stderr)
+    }
+}
+
+/// Builds `dir` in release and requires a clean build: success, no warnings.
+fn assert_builds_clean(dir: &Path) {
+    match build_release(dir, false) {
+        Ok(stderr) => assert!(!stderr.contains("warning"), "{} builds without warnings:\n{stderr}", dir.display()),
+        Err(stderr) => panic!(
+            "{} failed to build (the target is `rustup target add thumbv6m-none-eabi`; an undefined \
+             `tinylidar_pico_panic_is_reachable` is a panic path, see targets/pico/README.md):\n{stderr}",
+            dir.display()
+        ),
+    }
+    assert!(elf().is_file(), "the ELF {} is there", elf().display());
+}
+
+#[test]
+fn pico_template_builds_as_committed() {
+    let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    assert_builds_clean(&root().join("targets/pico"));
+    let fw = Firmware::of_elf(&elf()).unwrap_or_else(|e| panic!("{e}"));
+    // The firmware core and the model are linked, not optimised away: the model's weights file
+    // is in flash, and the protocol's frame decoder is code.
+    let weights = std::fs::metadata(root().join("targets/pico/src/model/model.weights.bin")).expect("weights").len();
+    assert!(fw.footprint.section(".rodata") >= weights, "the weights are in .rodata");
+    assert!(fw.program.functions.values().any(|f| f.name.contains("__cortex_m_rt_main")), "the firmware's main is linked");
+}
+
+/// Every file under `dir` (but `target/`), relative path -> bytes, sorted.
+fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    fn walk(base: &Path, dir: &Path, out: &mut Vec<(String, Vec<u8>)>) {
+        for entry in std::fs::read_dir(dir).expect("folder exists").map(|e| e.expect("entry")) {
+            let path = entry.path();
+            let relative = path.strip_prefix(base).expect("inside").to_string_lossy().into_owned();
+            if relative == "target" {
+                continue;
+            }
+            if path.is_dir() {
+                walk(base, &path, out);
+            } else {
+                out.push((relative, std::fs::read(&path).expect("readable")));
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(dir, dir, &mut out);
+    out.sort();
+    out
+}
+
+/// The emitted crate's files as they are committed: the source tree's absolute path (in the
+/// manifest's path dependencies and the marker) becomes `../..`, the way back from `examples/pico-l`.
+fn relocated(files: Vec<(String, Vec<u8>)>, source_tree: &str) -> Vec<(String, Vec<u8>)> {
+    files
+        .into_iter()
+        .map(|(name, bytes)| {
+            if name == "Cargo.toml" || name == emit::target::MARKER {
+                let text = String::from_utf8(bytes).expect("UTF-8").replace(source_tree, "../..");
+                (name, text.into_bytes())
+            } else {
+                (name, bytes)
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn examples_pico_l_is_what_the_compiler_emits_today_and_builds() {
+    let model = root().join("models/tinylidarnet_l.onnx");
+    let graph = tinylidar_compile::import::import_path(&model).expect("imports");
+    let recording = tinylidar_scans::open(root().join("models/data/recorded_scans.mcap"))
+        .and_then(|bag| bag.read_scans(None, |_, _| {}))
+        .expect("bundled recording");
+    let inputs = check::model_inputs(&recording, &graph.metadata).expect("preprocess");
+    let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
+    let int8 = tinylidar_compile::compile(graph, calibrate, &codegen::Options::named("model")).expect("int8");
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emitted-pico-tinylidarnet_l");
+    let _ = std::fs::remove_dir_all(&dir);
+    let source_tree = root().canonicalize().expect("source tree");
+    let spec = emit::target::TargetSpec { target: "pico", source_tree: &source_tree, model: &source_tree.join("models/tinylidarnet_l.onnx") };
+    emit::target::emit_crate(&spec, &int8.module, &dir).expect("emits");
+
+    let emitted = relocated(files(&dir), source_tree.to_str().expect("UTF-8 path"));
+    let example = root().join("examples/pico-l");
+    if std::env::var_os("TINYLIDAR_BLESS").is_some() {
+        let _ = std::fs::remove_dir_all(&example);
+        for (name, bytes) in &emitted {
+            let path = example.join(name);
+            std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
+            std::fs::write(path, bytes).expect("write");
+        }
+    }
+    let committed = files(&example);
+    let names = |files: &[(String, Vec<u8>)]| files.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&committed), names(&emitted), "examples/pico-l has the files --target pico writes; refresh it with TINYLIDAR_BLESS=1 cargo test --test pico");
+    for ((name, committed), (_, emitted)) in committed.iter().zip(&emitted) {
+        assert!(committed == emitted, "examples/pico-l/{name} differs from what --target pico writes for models/tinylidarnet_l.onnx today; refresh it with TINYLIDAR_BLESS=1 cargo test --test pico");
+    }
+
+    let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    assert_builds_clean(&example);
+    let fw = Firmware::of_elf(&elf()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(fw.footprint.flash() <= FLASH_BYTES && fw.footprint.ram() <= RAM_BYTES, "fits the Pico");
+}
+
+/// The stack reserve memory.x asserts at link time (`STACK_RESERVE = <n>K;`), bytes.
+fn stack_reserve() -> u64 {
+    let memory_x = std::fs::read_to_string(root().join("targets/pico/memory.x")).expect("memory.x");
+    let line = memory_x.lines().find(|l| l.starts_with("STACK_RESERVE")).expect("memory.x sets STACK_RESERVE");
+    let value = line.split('=').nth(1).expect("STACK_RESERVE = ...").trim().trim_end_matches(';');
+    let kib: u64 = value.strip_suffix('K').expect("in K").parse().expect("a number");
+    kib * 1024
+}
+
+/// A copy of the template in `dir` with `module` (and its weights file, under its own name) as
+/// its model, the runtime dependency pointing at this source tree.
+fn template_with_module(dir: &Path, module: &Path) {
+    let template = root().join("targets/pico");
+    let _ = std::fs::remove_dir_all(dir.join("src"));
+    for (name, bytes) in files(&template) {
+        if name.starts_with("src/model/") {
+            continue;
+        }
+        let path = dir.join(&name);
+        std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
+        let bytes = if name == "Cargo.toml" {
+            let runtime = root().join("runtime").canonicalize().expect("runtime");
+            String::from_utf8(bytes).expect("UTF-8").replace("\"../../runtime\"", &format!("{:?}", runtime.display().to_string())).into_bytes()
+        } else {
+            bytes
+        };
+        // Unchanged files keep their mtime, so cargo only rebuilds the model.
+        if std::fs::read(&path).ok().as_ref() != Some(&bytes) {
+            std::fs::write(&path, bytes).expect("write");
+        }
+    }
+    let model_dir = dir.join("src/model");
+    std::fs::create_dir_all(&model_dir).expect("mkdir");
+    std::fs::copy(module, model_dir.join("model.rs")).expect("module");
+    let weights = module.with_extension("weights.bin");
+    std::fs::copy(&weights, model_dir.join(weights.file_name().expect("name"))).expect("weights");
+}
+
+#[test]
+fn every_bundled_model_fits_the_pico() {
+    let reserve = stack_reserve();
+    let mut stems: Vec<String> = std::fs::read_dir(root().join("models"))
+        .expect("models/")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "onnx"))
+        .map(|p| p.file_stem().expect("stem").to_string_lossy().into_owned())
+        .collect();
+    stems.sort();
+    assert!(stems.len() >= 6, "the bundled models: {stems:?}");
+    let crate_dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("pico-size");
+    let mut table = format!(
+        "tinylidar-pico (targets/pico, release: opt-level 3, fat LTO) per bundled model; flash <= {} KiB, RAM {} KiB, stack reserve {} B (memory.x)\n\n\
+         {:<22} {:>6} {:>9} {:>9} {:>8} {:>8} {:>8} {:>7}  {}\n",
+        FLASH_BYTES / 1024,
+        RAM_BYTES / 1024,
+        reserve,
+        "model",
+        "prec",
+        "flash B",
+        "weights B",
+        "RAM B",
+        "stack B",
+        "free B",
+        "build s",
+        "stack chain (deepest frames)"
+    );
+    let mut failures = Vec::new();
+    let mut built = 0;
+    let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    for stem in &stems {
+        for (suffix, precision) in [("_int8", "int8"), ("", "fp32")] {
+            let module = root().join("models/generated/modules").join(format!("{stem}{suffix}.rs"));
+            if !module.is_file() {
+                failures.push(format!("{stem} {precision}: no committed module {}", module.display()));
+                continue;
+            }
+            template_with_module(&crate_dir, &module);
+            let started = Instant::now();
+            if let Err(stderr) = build_release(&crate_dir, true) {
+                failures.push(format!("{stem} {precision}: the firmware does not build:\n{stderr}"));
+                continue;
+            }
+            let seconds = started.elapsed().as_secs_f64();
+            built += 1;
+            let fw = Firmware::of_elf(&elf()).unwrap_or_else(|e| panic!("{stem} {precision}: {e}"));
+            let (flash, ram) = (fw.footprint.flash(), fw.footprint.ram());
+            let weights = std::fs::metadata(module.with_extension("weights.bin")).expect("weights").len();
+            let bound = StackAnalysis::new(&fw.program, "main").and_then(|analysis| analysis.bound(&fw.program, "main"));
+            let (stack, chain) = match &bound {
+                Ok(bound) => (
+                    bound.bytes as u64,
+                    bound.chain.iter().take(4).map(|(name, frame)| format!("{frame} {}", short(name))).collect::<Vec<_>>().join(" > "),
+                ),
+                Err(e) => {
+                    failures.push(format!("{stem} {precision}: no stack bound: {e}"));
+                    (u64::MAX, String::from("-"))
+                }
+            };
+            let free = RAM_BYTES.saturating_sub(ram);
+            writeln!(table, "{stem:<22} {precision:>6} {flash:>9} {weights:>9} {ram:>8} {stack:>8} {free:>8} {seconds:>7.1}  {chain}").unwrap();
+            if flash > FLASH_BYTES {
+                failures.push(format!("{stem} {precision}: flash {flash} B > {FLASH_BYTES} B"));
+            }
+            if ram + reserve > RAM_BYTES {
+                failures.push(format!("{stem} {precision}: static RAM {ram} B + stack reserve {reserve} B > {RAM_BYTES} B"));
+            }
+            if stack > reserve {
+                failures.push(format!("{stem} {precision}: stack bound {stack} B > the reserve {reserve} B"));
+            }
+            // The model's weights are in the image (the build measured the real model).
+            if fw.footprint.section(".rodata") < weights {
+                failures.push(format!("{stem} {precision}: .rodata {} B < the weights file {weights} B", fw.footprint.section(".rodata")));
+            }
+        }
+    }
+    writeln!(table, "\nRAM = .data + .bss + .uninit (the firmware core's buffers and the model's scratch are statics); free = RAM left for the stack; stack = worst case from main (interrupts not included)").unwrap();
+    println!("{table}");
+    assert!(failures.is_empty(), "{}\n\n{table}", failures.join("\n"));
+    assert_eq!(built, 2 * stems.len());
+}
+
+/// A function name without its path and hash, for the table.
+fn short(name: &str) -> &str {
+    let name = name.rsplit_once("::h").filter(|(_, hash)| hash.len() == 16).map_or(name, |(n, _)| n);
+    name.rsplit("::").next().unwrap_or(name)
+}
