@@ -132,7 +132,9 @@ fn compile(args: CompileArgs) -> Result<()> {
     let graph = imported.graph.with_metadata_overrides(&overrides).with_context(|| format!("{}", model.display()))?;
     let out = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("{}.rs", emit::module_name(&model))));
     // The module is named after the file it is written to; its weights file takes the same name.
-    let options = codegen::Options::named(emit::module_name(&out));
+    // With --target that file is the template's src/model/model.rs, whatever the folder is called.
+    let module_file = if args.target.is_some() { PathBuf::from(emit::target::MODEL_FILE) } else { out.clone() };
+    let options = codegen::Options::named(emit::module_name(&module_file));
     if imported.quantization.is_some() {
         anyhow::ensure!(
             args.precision == Precision::Int8,

@@ -124,6 +124,9 @@ fn target_host_writes_a_complete_crate_and_refuses_a_foreign_folder() {
     }
     let module = std::fs::read_to_string(dir.join("src/model/model.rs")).expect("model written");
     assert!(module.contains("tiny_cnn.onnx compiled to int8"), "the generated module is the model");
+    // Named after the file it is written to (model.rs), not after the crate's folder, as the
+    // template's committed default model is.
+    assert!(dir.join("src/model/model.weights.bin").is_file() && module.contains("include_bytes!(\"model.weights.bin\")"), "weights file model.weights.bin");
 
     // Emitting again into an emitted crate is fine; into a foreign non-empty folder it is not.
     let again = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "--precision", "fp32", "--target", "host", "--out"]).arg(&dir).output().expect("runs");
@@ -145,7 +148,8 @@ fn target_host_writes_a_complete_crate_and_refuses_a_foreign_folder() {
 /// The template and example crates carry a committed copy of `tiny_cnn.onnx` compiled to int8 so
 /// they build as they are; it must be what the compiler writes today. To refresh it after a code
 /// generator change: `cargo run -p tinylidar-compile -- tests/data/models/tiny_cnn.onnx -o
-/// targets/host/src/model/model.rs` and the same for `examples/no_std/src/model/model.rs`.
+/// targets/host/src/model/model.rs` and the same for `targets/pico/src/model/model.rs` and
+/// `examples/no_std/src/model/model.rs`.
 #[test]
 fn committed_default_models_are_current() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_default_model");
@@ -154,7 +158,7 @@ fn committed_default_models_are_current() {
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let fresh = files(&dir);
     assert!(fresh.iter().any(|(name, _)| name == "model.rs"), "model.rs written");
-    for folder in ["targets/host/src/model", "examples/no_std/src/model"] {
+    for folder in ["targets/host/src/model", "targets/pico/src/model", "examples/no_std/src/model"] {
         let committed = files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(folder));
         assert!(committed == fresh, "{folder} is not what the compiler writes for tests/data/models/tiny_cnn.onnx today; regenerate it (see this test's doc)");
     }
