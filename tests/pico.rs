@@ -4,9 +4,10 @@
 //!   default model `tests/data/models/tiny_cnn.onnx` in int8), without warnings. The release
 //!   build links only if no panic path is left (the template's `src/panic.rs`).
 //! - `examples/pico-l/` is the crate `tinylidar-compile models/tinylidarnet_l.onnx --target pico
-//!   --out DIR` writes today (int8, calibrated on the bundled recorded scans as the CLI does
-//!   without `--scans`), up to the source tree's absolute path, which the committed copy spells
-//!   `../..`; and it builds. Refresh it with `TINYLIDAR_BLESS=1 cargo test --test pico`.
+//!   --out DIR` writes today from the repository's root (int8, calibrated on the bundled recorded
+//!   scans as the CLI does without `--scans`), up to the source tree's absolute path, which the
+//!   committed copy spells `../..`; and it builds. Refresh it with `TINYLIDAR_BLESS=1 cargo test
+//!   --test pico`.
 //! - The size table: the template with each committed generated module of every bundled model
 //!   (`models/*.onnx`; int8 and fp32) in place of its default model, built in release: flash,
 //!   static RAM (`.data` + `.bss` + `.uninit`), the RAM left for the stack, and the worst-case
@@ -153,7 +154,8 @@ fn examples_pico_l_is_what_the_compiler_emits_today_and_builds() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emitted-pico-tinylidarnet_l");
     let _ = std::fs::remove_dir_all(&dir);
     let source_tree = root().canonicalize().expect("source tree");
-    let spec = emit::target::TargetSpec { target: "pico", source_tree: &source_tree, model: &source_tree.join("models/tinylidarnet_l.onnx") };
+    // The model path as the CLI records it when run from the repository's root.
+    let spec = emit::target::TargetSpec { target: "pico", source_tree: &source_tree, model: Path::new("models/tinylidarnet_l.onnx") };
     emit::target::emit_crate(&spec, &int8.module, &dir).expect("emits");
 
     let emitted = relocated(files(&dir), source_tree.to_str().expect("UTF-8 path"));
