@@ -12,8 +12,8 @@
 //!   (`models/*.onnx`; int8 and fp32) in place of its default model, built in release: flash,
 //!   static RAM (`.data` + `.bss` + `.uninit`), the RAM left for the stack, and the worst-case
 //!   stack bound from `main` (the `tinylidar-footprint` tool; the build adds `-Z
-//!   emit-stack-sizes` with `RUSTC_BOOTSTRAP=1`, which adds a non-allocated section and changes
-//!   no code). Each must fit the Pico: flash <= 2 MiB, the stack bound <= the stack reserve that
+//!   emit-stack-sizes`, allowed by `RUSTC_BOOTSTRAP=1`, which adds a non-allocated section and
+//!   changes no code). Each must fit the Pico: flash <= 2 MiB, the stack bound <= the stack reserve that
 //!   memory.x asserts at link time, static RAM + that reserve <= 264 KiB (the link checks this
 //!   too). Print it with `cargo test --test pico -- --nocapture`.
 //!
@@ -58,10 +58,14 @@ fn build_release(dir: &Path, stack_sizes: bool) -> Result<String, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut command = Command::new(cargo);
     if stack_sizes {
-        command.args(["rustc", "--release", "--offline", "--quiet", "--", "-Z", "emit-stack-sizes"]).env("RUSTC_BOOTSTRAP", "1");
+        command.args(["rustc", "--release", "--offline", "--quiet", "--", "-Z", "emit-stack-sizes"]);
     } else {
         command.args(["build", "--release", "--offline", "--quiet"]);
     }
+    // On every build, not only the stack-size ones: cargo fingerprints RUSTC_BOOTSTRAP, and
+    // switching it rebuilds every dependency (measured: about a minute per switch). Nothing here
+    // may use it for nightly features: `assert_builds_clean` checks the sources have no `#![feature`.
+    command.env("RUSTC_BOOTSTRAP", "1");
     let output = command
         .current_dir(dir)
         .env("CARGO_TARGET_DIR", build_dir())
@@ -78,8 +82,14 @@ fn build_release(dir: &Path, stack_sizes: bool) -> Result<String, String> {
     }
 }
 
-/// Builds `dir` in release and requires a clean build: success, no warnings.
+/// Builds `dir` in release and requires a clean build: success, no warnings, on stable Rust
+/// (no `#![feature` in its sources; the build runs with RUSTC_BOOTSTRAP, see [`build_release`]).
 fn assert_builds_clean(dir: &Path) {
+    for (name, bytes) in files(dir) {
+        if name.ends_with(".rs") {
+            assert!(!String::from_utf8_lossy(&bytes).contains("#![feature"), "{name} uses a nightly feature");
+        }
+    }
     match build_release(dir, false) {
         Ok(stderr) => assert!(!stderr.contains("warning"), "{} builds without warnings:\n{stderr}", dir.display()),
         Err(stderr) => panic!(
