@@ -44,6 +44,7 @@
 //! | | | 26 | `beams` | u16 | number of ranges, `n` |
 //! | | | 28 | `ranges_mm` | u16 x n | ranges in millimetres, 0 = no return (see [`range_to_mm`]) |
 //! | 0x03 | `GetStats` | - | (no body; payload is 2 bytes) | | asks for `Stats` |
+//! | 0x04 | `GetActuator` | - | (no body; payload is 2 bytes) | | asks for `Actuator` |
 //!
 //! A `Scan` payload is `28 + 2 n` bytes. Device to host:
 //!
@@ -60,14 +61,20 @@
 //! | 0x82 | `Command` | 2 | `seq` | u32 | the scan's `seq` |
 //! | | | 6 | `steering_rad` | f32 | commanded steering angle, left positive |
 //! | | | 10 | `speed_mps` | f32 | commanded speed |
-//! | | | 14 | `fail_safe` | u8 | 0, or why the command is neutral ([`fail_safe_code`]) |
+//! | | | 14 | `fail_safe` | u8 | 0, or why the command is neutral ([`fail_safe_code`](mod@fail_safe_code)) |
 //! | | | 15 | `outputs` | f32 x 2 | the model's raw outputs (steering, speed) |
 //! | | | 23 | `inference_us` | u32 | time spent in the model, device clock |
 //! | 0x83 | `Stats` | 2 | 14 counters | u32 x 14 | in the order of the [`Stats`] fields |
 //! | 0x84 | `Rejected` | 2 | `seq` | u32 | the scan's `seq` |
 //! | | | 6 | `reason` | u8 | why the scan was refused ([`reject_reason`]) |
+//! | 0x85 | `Actuator` | 2 | `now_us` | u64 | device clock when asked |
+//! | | | 10 | `steering_rad` | f32 | what the servo gets now |
+//! | | | 14 | `speed_mps` | f32 | what the ESC gets now |
+//! | | | 18 | `fail_safe` | u8 | 0, or why it is neutral now (e.g. `SCAN_TIMEOUT`) |
+//! | | | 19 | `last_scan_us` | u64 | device time the last valid scan was taken up; `u64::MAX` if none |
 //!
-//! Payload lengths: `ModelInfo` 73 + name_len, `Command` 27, `Stats` 58, `Rejected` 7.
+//! Payload lengths: `ModelInfo` 73 + name_len, `Command` 27, `Stats` 58, `Rejected` 7,
+//! `Actuator` 27.
 //!
 //! # Use
 //!
@@ -119,6 +126,8 @@ pub const COMMAND_LEN: usize = 27;
 pub const STATS_LEN: usize = HEADER_LEN + 4 * Stats::COUNTERS;
 /// Payload bytes of `Rejected`.
 pub const REJECTED_LEN: usize = 7;
+/// Payload bytes of `Actuator`.
+pub const ACTUATOR_LEN: usize = 27;
 /// Longest device-to-host payload (`ModelInfo` with a full name).
 pub const MAX_REPLY_PAYLOAD: usize = MODEL_INFO_FIXED_LEN + MODEL_NAME_MAX;
 
@@ -151,6 +160,8 @@ pub mod message_type {
     pub const SCAN: u8 = 0x02;
     /// Host -> device: ask for `Stats`.
     pub const GET_STATS: u8 = 0x03;
+    /// Host -> device: ask for `Actuator`.
+    pub const GET_ACTUATOR: u8 = 0x04;
     /// Device -> host: the model the board runs.
     pub const MODEL_INFO: u8 = 0x81;
     /// Device -> host: the command for a scan.
@@ -159,6 +170,8 @@ pub mod message_type {
     pub const STATS: u8 = 0x83;
     /// Device -> host: a scan the pipeline refused.
     pub const REJECTED: u8 = 0x84;
+    /// Device -> host: what the actuators get now.
+    pub const ACTUATOR: u8 = 0x85;
 }
 
 /// `Rejected.reason` values: why the device refused a scan (it sent no command for it, and the
@@ -197,9 +210,9 @@ pub fn reject_reason_of(error: &ScanError) -> u8 {
 pub mod fail_safe_code {
     /// The command is the model's, mapped and clamped.
     pub const NONE: u8 = 0;
-    /// No valid scan yet (not sent in replies: a reply always follows a valid scan).
+    /// No valid scan yet (only in `Actuator`: a `Command` always follows a valid scan).
     pub const NO_SCAN_YET: u8 = 1;
-    /// The last valid scan is older than the timeout (not sent in replies, see above).
+    /// The last valid scan is older than the timeout (only in `Actuator`).
     pub const SCAN_TIMEOUT: u8 = 2;
     /// The device clock went backwards.
     pub const CLOCK_WENT_BACKWARDS: u8 = 3;
@@ -207,8 +220,8 @@ pub mod fail_safe_code {
     pub const NON_FINITE_OUTPUT: u8 = 4;
 }
 
-/// The `fail_safe_code` of a fail-safe reason (`None` -> [`fail_safe_code::NONE`]).
-pub fn fail_safe_code(reason: Option<&FailSafe>) -> u8 {
+/// The [`fail_safe_code`](mod@fail_safe_code) of a fail-safe reason (`None` -> [`fail_safe_code::NONE`]).
+pub fn fail_safe_code_of(reason: Option<&FailSafe>) -> u8 {
     match reason {
         None => fail_safe_code::NONE,
         Some(FailSafe::NoScanYet) => fail_safe_code::NO_SCAN_YET,
@@ -256,7 +269,11 @@ const fn crc32_table() -> [u32; 256] {
         let mut c = n as u32;
         let mut bit = 0u32;
         while bit < 8 {
-            c = if c & 1 != 0 { CRC32_POLY ^ (c >> 1) } else { c >> 1 };
+            c = if c & 1 != 0 {
+                CRC32_POLY ^ (c >> 1)
+            } else {
+                c >> 1
+            };
             bit = bit.wrapping_add(1);
         }
         table[n] = c;
@@ -332,7 +349,10 @@ impl fmt::Display for EncodeError {
                 write!(f, "a {capacity}-byte buffer is too small for the frame")
             }
             EncodeError::TooManyBeams { beams } => {
-                write!(f, "a scan of {beams} beams is over the protocol's {MAX_BEAMS}")
+                write!(
+                    f,
+                    "a scan of {beams} beams is over the protocol's {MAX_BEAMS}"
+                )
             }
             EncodeError::NameTooLong { len } => {
                 write!(f, "a model name of {len} bytes is over {MODEL_NAME_MAX}")
@@ -379,7 +399,10 @@ impl<'a> FrameWriter<'a> {
 
     fn put(&mut self, at: usize, byte: u8) -> Result<(), EncodeError> {
         let capacity = self.out.len();
-        let slot = self.out.get_mut(at).ok_or(EncodeError::BufferTooSmall { capacity })?;
+        let slot = self
+            .out
+            .get_mut(at)
+            .ok_or(EncodeError::BufferTooSmall { capacity })?;
         *slot = byte;
         Ok(())
     }
@@ -589,7 +612,10 @@ struct Reader<'a>(&'a [u8]);
 
 impl<'a> Reader<'a> {
     fn take<const N: usize>(&mut self) -> Result<[u8; N], ParseError> {
-        let (head, rest) = self.0.split_first_chunk::<N>().ok_or(ParseError::BadLength)?;
+        let (head, rest) = self
+            .0
+            .split_first_chunk::<N>()
+            .ok_or(ParseError::BadLength)?;
         self.0 = rest;
         Ok(*head)
     }
@@ -874,7 +900,7 @@ pub struct CommandReply {
     pub seq: u32,
     /// The command (neutral when `fail_safe` is not 0).
     pub command: Command,
-    /// [`fail_safe_code`]: 0, or why the command is neutral.
+    /// [`fail_safe_code`](mod@fail_safe_code): 0, or why the command is neutral.
     pub fail_safe: u8,
     /// The model's raw outputs (steering, speed), before mapping.
     pub outputs: [f32; 2],
@@ -897,6 +923,20 @@ impl CommandReply {
         };
         self.seq == other.seq && self.fail_safe == other.fail_safe && bits(self) == bits(other)
     }
+}
+
+/// What the servo and ESC get at `now_us` (the reply to `GetActuator`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ActuatorState {
+    /// Device clock when the state was read, microseconds.
+    pub now_us: u64,
+    /// The command in force (neutral when `fail_safe` is not 0).
+    pub command: Command,
+    /// [`fail_safe_code`](mod@fail_safe_code): 0, or why the actuators are neutral.
+    pub fail_safe: u8,
+    /// Device time the last valid scan was taken up; `u64::MAX` if there was none.
+    pub last_scan_us: u64,
 }
 
 /// A scan the device refused.
@@ -1031,6 +1071,8 @@ pub enum HostMessage<'a> {
     Scan(Scan<'a>),
     /// Asks for `Stats`.
     GetStats,
+    /// Asks for `Actuator`.
+    GetActuator,
 }
 
 impl<'a> HostMessage<'a> {
@@ -1040,6 +1082,7 @@ impl<'a> HostMessage<'a> {
         let message = match message_type {
             message_type::HELLO => HostMessage::Hello,
             message_type::GET_STATS => HostMessage::GetStats,
+            message_type::GET_ACTUATOR => HostMessage::GetActuator,
             message_type::SCAN => {
                 let header = ScanHeader {
                     seq: r.u32()?,
@@ -1055,7 +1098,11 @@ impl<'a> HostMessage<'a> {
                     ranges_mm: RangesMm(ranges),
                 })
             }
-            other => return Err(ParseError::UnknownType { message_type: other }),
+            other => {
+                return Err(ParseError::UnknownType {
+                    message_type: other,
+                })
+            }
         };
         r.end()?;
         Ok(message)
@@ -1066,6 +1113,9 @@ impl<'a> HostMessage<'a> {
         match self {
             HostMessage::Hello => FrameWriter::start(out, message_type::HELLO)?.finish(),
             HostMessage::GetStats => FrameWriter::start(out, message_type::GET_STATS)?.finish(),
+            HostMessage::GetActuator => {
+                FrameWriter::start(out, message_type::GET_ACTUATOR)?.finish()
+            }
             HostMessage::Scan(scan) => {
                 let mut w = start_scan(out, &scan.header, scan.ranges_mm.len())?;
                 w.bytes(scan.ranges_mm.0)?;
@@ -1075,7 +1125,11 @@ impl<'a> HostMessage<'a> {
     }
 }
 
-fn start_scan<'o>(out: &'o mut [u8], h: &ScanHeader, beams: usize) -> Result<FrameWriter<'o>, EncodeError> {
+fn start_scan<'o>(
+    out: &'o mut [u8],
+    h: &ScanHeader,
+    beams: usize,
+) -> Result<FrameWriter<'o>, EncodeError> {
     let count = u16::try_from(beams)
         .ok()
         .filter(|_| beams <= MAX_BEAMS)
@@ -1092,7 +1146,11 @@ fn start_scan<'o>(out: &'o mut [u8], h: &ScanHeader, beams: usize) -> Result<Fra
 
 /// Writes a `Scan` frame from a header and ranges in millimetres into `out` (a [`MAX_FRAME`]
 /// buffer always suffices); returns the frame's length. The host side's main encoder.
-pub fn encode_scan(header: &ScanHeader, ranges_mm: &[u16], out: &mut [u8]) -> Result<usize, EncodeError> {
+pub fn encode_scan(
+    header: &ScanHeader,
+    ranges_mm: &[u16],
+    out: &mut [u8],
+) -> Result<usize, EncodeError> {
     let mut w = start_scan(out, header, ranges_mm.len())?;
     ranges_mm.iter().try_for_each(|&mm| w.u16(mm))?;
     w.finish()
@@ -1115,6 +1173,8 @@ pub enum DeviceMessage {
     Stats(Stats),
     /// The reply to a `Scan` the pipeline refused.
     Rejected(Rejected),
+    /// The reply to `GetActuator`.
+    Actuator(ActuatorState),
 }
 
 impl DeviceMessage {
@@ -1161,6 +1221,15 @@ impl DeviceMessage {
                 w.u8(r.reason)?;
                 w.finish()
             }
+            DeviceMessage::Actuator(a) => {
+                let mut w = FrameWriter::start(out, message_type::ACTUATOR)?;
+                w.u64(a.now_us)?;
+                w.f32(a.command.steering_rad)?;
+                w.f32(a.command.speed_mps)?;
+                w.u8(a.fail_safe)?;
+                w.u64(a.last_scan_us)?;
+                w.finish()
+            }
         }
     }
 
@@ -1179,7 +1248,8 @@ impl DeviceMessage {
                 if name_len > MODEL_NAME_MAX {
                     return Err(ParseError::BadValue);
                 }
-                let name = core::str::from_utf8(r.slice(name_len)?).map_err(|_| ParseError::BadValue)?;
+                let name =
+                    core::str::from_utf8(r.slice(name_len)?).map_err(|_| ParseError::BadValue)?;
                 DeviceMessage::ModelInfo {
                     info: ModelInfo {
                         source_sha256,
@@ -1220,7 +1290,20 @@ impl DeviceMessage {
                 seq: r.u32()?,
                 reason: r.u8()?,
             }),
-            other => return Err(ParseError::UnknownType { message_type: other }),
+            message_type::ACTUATOR => DeviceMessage::Actuator(ActuatorState {
+                now_us: r.u64()?,
+                command: Command {
+                    steering_rad: r.f32()?,
+                    speed_mps: r.f32()?,
+                },
+                fail_safe: r.u8()?,
+                last_scan_us: r.u64()?,
+            }),
+            other => {
+                return Err(ParseError::UnknownType {
+                    message_type: other,
+                })
+            }
         };
         r.end()?;
         Ok(message)
