@@ -16,7 +16,11 @@ use tinylidar_runtime::{BeamLayout, CommandMapper, ScanPipeline};
 
 tinylidar_runtime::firmware_model!(
     /// TinyLidarNet-S int8 behind the firmware's `Model` trait.
-    pub SInt8 = tinylidar_models::models::tinylidarnet_s_int8, Int8
+    pub SInt8 = tinylidar_models::models::tinylidarnet_s_int8
+);
+tinylidar_runtime::firmware_model!(
+    /// TinyLidarNet-S fp32, for the precision its `ModelInfo` reports.
+    pub SFp32 = tinylidar_models::models::tinylidarnet_s
 );
 
 /// The recordings' Hokuyo UST-10LX beams.
@@ -79,6 +83,8 @@ fn model_info_names_the_module() {
     assert_eq!(hex, s_int8::SOURCE_SHA256);
     let hex: String = info.weights_sha256.iter().map(|b| format!("{b:02x}")).collect();
     assert_eq!(hex, s_int8::WEIGHTS_SHA256);
+    // The float module of the same model says so (the compiler's `PRECISION` constant).
+    assert_eq!(SFp32::new().info().precision, Precision::Fp32);
 }
 
 #[test]

@@ -12,20 +12,20 @@
 use std::path::Path;
 use std::process::Command;
 
-/// (module, precision) of every model the check links.
-const MODELS: [(&str, &str); 12] = [
-    ("tinylidarnet_l_int8", "Int8"),
-    ("tinylidarnet_m_int8", "Int8"),
-    ("tinylidarnet_s_int8", "Int8"),
-    ("tinylidarnet_l", "Fp32"),
-    ("tinylidarnet_m", "Fp32"),
-    ("tinylidarnet_s", "Fp32"),
-    ("mlp256_l_int8", "Int8"),
-    ("mlp256_m_int8", "Int8"),
-    ("mlp256_s_int8", "Int8"),
-    ("mlp256_l", "Fp32"),
-    ("mlp256_m", "Fp32"),
-    ("mlp256_s", "Fp32"),
+/// Every model the check links.
+const MODELS: [&str; 12] = [
+    "tinylidarnet_l_int8",
+    "tinylidarnet_m_int8",
+    "tinylidarnet_s_int8",
+    "tinylidarnet_l",
+    "tinylidarnet_m",
+    "tinylidarnet_s",
+    "mlp256_l_int8",
+    "mlp256_m_int8",
+    "mlp256_s_int8",
+    "mlp256_l",
+    "mlp256_m",
+    "mlp256_s",
 ];
 
 /// The binary's entry point and I/O stand-ins; `{models}` and `{arms}` are filled in per model.
@@ -111,10 +111,10 @@ fn no_panic_is_reachable_from_the_firmware_core() {
     std::fs::create_dir_all(crate_dir.join("src")).expect("temp dir");
 
     let (mut models, mut arms) = (String::new(), String::new());
-    for (i, (module, precision)) in MODELS.iter().enumerate() {
+    for (i, module) in MODELS.iter().enumerate() {
         let path = modules.join(format!("{module}.rs"));
         models.push_str(&format!(
-            "#[path = {path:?}]\n#[allow(dead_code)]\nmod {module};\ntinylidar_runtime::firmware_model!(Model{i} = {module}, {precision});\n"
+            "#[path = {path:?}]\n#[allow(dead_code)]\nmod {module};\ntinylidar_runtime::firmware_model!(Model{i} = {module});\n"
         ));
         arms.push_str(&format!(
             "        {i} => run::<Model{i}, {{ {module}::INPUT_LEN }}>(Model{i}::new(), tinylidar_runtime::model_contract!({module})),\n"

@@ -273,7 +273,7 @@ fn emit_header(report: &Report, names: &[String], notes: &[String], weights_file
 
 /// The constants every generated module starts with: where it came from, its sizes and costs.
 fn emit_model_consts(source: &Source, report: &Report) -> TokenStream {
-    let (file, sha) = (&source.file_name, &source.sha256);
+    let (file, sha, precision) = (&source.file_name, &source.sha256, report.precision);
     let [input_len, input_channels, output_len, params, macs, weight_bytes] =
         [report.input_len, report.input_channels, report.output_len, report.params, report.macs, report.weight_bytes].map(usize_literal);
     quote! {
@@ -281,6 +281,8 @@ fn emit_model_consts(source: &Source, report: &Report) -> TokenStream {
         pub const SOURCE_MODEL: &str = #file;
         /// sha256 of the ONNX model's bytes.
         pub const SOURCE_SHA256: &str = #sha;
+        /// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+        pub const PRECISION: &str = #precision;
         /// Scan positions the model takes.
         pub const INPUT_LEN: usize = #input_len;
         /// Values per scan position (1 for a plain range scan).

@@ -36,6 +36,8 @@
 pub const SOURCE_MODEL: &str = "mlp256_l.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "7a1636df5df6d63d6c30069496b2934b14e25ebf723a99cf30d0858b1a91df55";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "int8";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 1081;
 /// Values per scan position (1 for a plain range scan).

@@ -28,6 +28,8 @@
 pub const SOURCE_MODEL: &str = "mlp256_m.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "1cd0ba65a8323d719ba0b0bbb767ac657b614805e9867b0395832e06aacc57cb";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "fp32";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 541;
 /// Values per scan position (1 for a plain range scan).

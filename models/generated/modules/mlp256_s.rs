@@ -28,6 +28,8 @@
 pub const SOURCE_MODEL: &str = "mlp256_s.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "62d2c20fd4a0249d80fcdd5db7caad276bceafaea92cee55ffced10288d17259";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "fp32";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 271;
 /// Values per scan position (1 for a plain range scan).

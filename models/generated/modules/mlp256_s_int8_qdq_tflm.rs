@@ -36,6 +36,8 @@
 pub const SOURCE_MODEL: &str = "mlp256_s_int8_qdq.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "aec266d99827c5a47a2ef1694de99bdb4b16a87e26c8521f56dbfa138c52183f";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "int8";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 271;
 /// Values per scan position (1 for a plain range scan).

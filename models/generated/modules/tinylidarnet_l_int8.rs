@@ -42,6 +42,8 @@
 pub const SOURCE_MODEL: &str = "tinylidarnet_l.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "c7910e7b14d4f735676d5f8b65621825e26a69c77b3d7bd5810c34ab58d333ed";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "int8";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 1081;
 /// Values per scan position (1 for a plain range scan).

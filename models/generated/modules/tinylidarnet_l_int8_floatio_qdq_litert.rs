@@ -46,6 +46,8 @@
 pub const SOURCE_MODEL: &str = "tinylidarnet_l_int8_floatio_qdq.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "e6ed7fda453c051792e996353b55a030fec451f7cf8233f0be3e4495605f233e";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "int8";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 1081;
 /// Values per scan position (1 for a plain range scan).

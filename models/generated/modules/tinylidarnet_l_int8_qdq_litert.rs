@@ -46,6 +46,8 @@
 pub const SOURCE_MODEL: &str = "tinylidarnet_l_int8_qdq.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "b349089eaa83d6d164db6c571afdd9788535542aeb5bc9b6eb604b3aec39dcda";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "int8";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 1081;
 /// Values per scan position (1 for a plain range scan).

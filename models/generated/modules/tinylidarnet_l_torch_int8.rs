@@ -42,6 +42,8 @@
 pub const SOURCE_MODEL: &str = "tinylidarnet_l_torch.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "1af51a82110e59fd82965ef5d123be4e1fa7e42716cbbe159e4108f50145bfd6";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "int8";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 1081;
 /// Values per scan position (1 for a plain range scan).

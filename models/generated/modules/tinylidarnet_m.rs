@@ -34,6 +34,8 @@
 pub const SOURCE_MODEL: &str = "tinylidarnet_m.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "96283260211f2722cd5ac30dc96fe7eb96f762c058849d2a048d4d7dc014da50";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "fp32";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 541;
 /// Values per scan position (1 for a plain range scan).

@@ -42,6 +42,8 @@
 pub const SOURCE_MODEL: &str = "tinylidarnet_m_int8_qdq.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "2424d5da031cc97da3f609cc21627c95865d6c08f0786cf208b715fd194ecc66";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "int8";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 541;
 /// Values per scan position (1 for a plain range scan).

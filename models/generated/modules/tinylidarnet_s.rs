@@ -34,6 +34,8 @@
 pub const SOURCE_MODEL: &str = "tinylidarnet_s.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "7df74e30a549edd794bf3e4395d1f600ea3c264e09a5db266e44c22ae2285d61";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "fp32";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 271;
 /// Values per scan position (1 for a plain range scan).

@@ -46,6 +46,8 @@
 pub const SOURCE_MODEL: &str = "tinylidarnet_s_int8_qdq.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "feeee8061050b240e8b996311af016040559010c5a319416de406604a9c42160";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "int8";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 271;
 /// Values per scan position (1 for a plain range scan).

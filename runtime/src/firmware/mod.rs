@@ -99,14 +99,14 @@ pub trait Clock {
     fn now_us(&mut self) -> u64;
 }
 
-/// Implements [`Model`] for a generated module: `firmware_model!(pub Net = model, Int8);`
+/// Implements [`Model`] for a generated module: `firmware_model!(pub Net = model);`
 /// declares `pub struct Net` holding the module's `Scratch`, with `Net::new()` (`const`, so it
-/// can initialise a `static`) and the trait impl. The last argument is the module's precision,
-/// `Int8` or `Fp32`. The module's hashes, lengths and name go into [`Model::info`]; a module with
+/// can initialise a `static`) and the trait impl. The module's hashes, lengths, name and
+/// `PRECISION` go into [`Model::info`]; a module with
 /// more than one input channel or other than two outputs does not compile.
 #[macro_export]
 macro_rules! firmware_model {
-    ($(#[$attr:meta])* $vis:vis $name:ident = $($module:ident)::+, $precision:ident) => {
+    ($(#[$attr:meta])* $vis:vis $name:ident = $($module:ident)::+) => {
         $(#[$attr])*
         $vis struct $name {
             scratch: $($module)::+::Scratch,
@@ -131,6 +131,10 @@ macro_rules! firmware_model {
                     ::core::option::Option::Some(hash) => hash,
                     ::core::option::Option::None => ::core::panic!("SOURCE_SHA256 is not 64 hex digits"),
                 };
+                const PRECISION: $crate::firmware::protocol::Precision = match $crate::firmware::protocol::Precision::from_name($($module)::+::PRECISION) {
+                    ::core::option::Option::Some(precision) => precision,
+                    ::core::option::Option::None => ::core::panic!("PRECISION is neither \"int8\" nor \"fp32\""),
+                };
                 const WEIGHTS: [u8; 32] = match $crate::firmware::protocol::sha256_from_hex($($module)::+::WEIGHTS_SHA256) {
                     ::core::option::Option::Some(hash) => hash,
                     ::core::option::Option::None => ::core::panic!("WEIGHTS_SHA256 is not 64 hex digits"),
@@ -140,7 +144,7 @@ macro_rules! firmware_model {
                     weights_sha256: WEIGHTS,
                     input_len: $($module)::+::INPUT_LEN as u16,
                     decimation: $($module)::+::SCAN_DECIMATION as u8,
-                    precision: $crate::firmware::protocol::Precision::$precision,
+                    precision: PRECISION,
                     name: $crate::firmware::protocol::ModelName::new($($module)::+::SOURCE_MODEL),
                 }
             }

@@ -796,6 +796,15 @@ impl Precision {
             _ => None,
         }
     }
+    /// From a generated module's `PRECISION` constant (`"int8"` or `"fp32"`); const, so
+    /// [`firmware_model!`](crate::firmware_model) checks it at compile time.
+    pub const fn from_name(name: &str) -> Option<Self> {
+        match name.as_bytes() {
+            b"fp32" => Some(Precision::Fp32),
+            b"int8" => Some(Precision::Int8),
+            _ => None,
+        }
+    }
 }
 
 /// A model name of at most [`MODEL_NAME_MAX`] bytes of UTF-8, stored inline.

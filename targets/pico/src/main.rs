@@ -92,7 +92,7 @@ const _: () = assert!(model::INPUT_CHANNELS == 1 && model::INPUT_LEN == MODEL_BE
 
 // `PicoModel`: the generated module behind the firmware core's `Model` trait, with its scratch.
 // The precision is what the ModelInfo reply reports; the generated module does not say (yet).
-tinylidar_runtime::firmware_model!(PicoModel = model, Int8);
+tinylidar_runtime::firmware_model!(PicoModel = model);
 
 /// The firmware core for this board's sensor and model.
 type PicoFirmware = Firmware<PicoModel, SENSOR_BEAMS, MODEL_BEAMS>;
