@@ -5,11 +5,13 @@
 //! LTO and one codegen unit (Cargo.toml) every path the optimiser cannot rule out stays, so a green
 //! release build means none is left.
 //!
-//! Debug builds keep the checks (no optimiser to remove them) and spin instead.
+//! Debug builds keep the checks (no optimiser to remove them) and spin instead, as do builds with
+//! the feature `reachable-panics`: for measuring a module whose panic paths are known to survive
+//! (the bench retries with it and says so), never for the firmware that is shipped.
 
 use core::panic::PanicInfo;
 
-#[cfg(not(debug_assertions))]
+#[cfg(not(any(debug_assertions, feature = "reachable-panics")))]
 #[panic_handler]
 fn panic(_info: &PanicInfo) -> ! {
     extern "C" {
@@ -20,7 +22,7 @@ fn panic(_info: &PanicInfo) -> ! {
     unsafe { tinylidar_panic_is_reachable() }
 }
 
-#[cfg(debug_assertions)]
+#[cfg(any(debug_assertions, feature = "reachable-panics"))]
 #[panic_handler]
 fn panic(_info: &PanicInfo) -> ! {
     loop {
