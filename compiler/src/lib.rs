@@ -23,6 +23,7 @@
 pub mod check;
 pub mod codegen;
 pub mod emit;
+pub mod hil;
 pub mod import;
 pub mod ir;
 pub mod metadata;

@@ -43,6 +43,41 @@ enum Command {
         #[arg(long)]
         topic: Option<String>,
     },
+    /// Hardware in the loop: compile MODEL to int8 as `--target` does, check that the board runs
+    /// that model (its ModelInfo hashes), stream RECORDING's scans to it as Scan frames and check
+    /// every reply bit for bit against the firmware core run on the host with the int8 reference
+    /// interpreter; print the latency table.
+    Hil(HilArgs),
+}
+
+#[derive(Debug, Args)]
+struct HilArgs {
+    /// The ONNX model the board's crate was emitted from.
+    model: PathBuf,
+    /// The board: `tcp:HOST:PORT` (e.g. QEMU's `-serial tcp:127.0.0.1:PORT,server=on`), `unix:PATH`,
+    /// or a serial device already in raw mode (`stty -F DEV 115200 raw -echo`).
+    #[arg(long)]
+    port: String,
+    /// The scans to stream (ROS 1 .bag, ROS 2 bag folder or .db3, .mcap).
+    recording: PathBuf,
+    /// LaserScan topic in RECORDING (default: the only one).
+    #[arg(long)]
+    topic: Option<String>,
+    /// Calibrate on this recording instead of the bundled scans (as the crate was compiled).
+    #[arg(long, value_name = "RECORDING")]
+    scans: Option<PathBuf>,
+    /// int8 calibration, as for compiling.
+    #[arg(long, default_value = "best", value_parser = parse_choice)]
+    calibration: quantize::Choice,
+    /// Stream at most this many scans.
+    #[arg(long)]
+    max_scans: Option<usize>,
+    /// Seconds to wait for one reply.
+    #[arg(long, default_value_t = 10.0)]
+    timeout: f64,
+    /// The board is QEMU with `-icount shift=N`: also print executed instructions.
+    #[arg(long, value_name = "N")]
+    icount_shift: Option<u32>,
 }
 
 #[derive(Debug, Args)]
@@ -114,6 +149,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Scans { recording, topic }) => summarize(&recording, topic.as_deref()),
+        Some(Command::Hil(args)) => hil(args),
         None => compile(cli.compile),
     };
     match result {
@@ -304,5 +340,60 @@ fn summarize(path: &Path, topic: Option<&str>) -> Result<()> {
     for recording in &recordings {
         println!("{}", tinylidar_scans::summarize(recording));
     }
+    Ok(())
+}
+
+fn hil(args: HilArgs) -> Result<()> {
+    use tinylidar_compile::hil::{self, HilOptions, HostReference, Link};
+    let imported = tinylidar_compile::import::import(&args.model)?;
+    anyhow::ensure!(imported.quantization.is_none(), "{} is pre-quantized (QDQ); hil checks models calibrated by tinylidar-compile", args.model.display());
+    let graph = imported.graph;
+    let calibration_args = CompileArgs {
+        model: Some(args.model.clone()),
+        out: None,
+        target: None,
+        tinylidar_src: None,
+        report_json: None,
+        scans: args.scans.clone(),
+        topic: None,
+        meta: Vec::new(),
+        no_check: true,
+        precision: Precision::Int8,
+        calibration: args.calibration,
+        runtime: Runtime::LiteRtReference,
+    };
+    let (label, inputs) = scans(&calibration_args, &graph)?;
+    let progress = bar(0, "calibrating");
+    let mut update = |done: usize, total: usize| {
+        progress.set_length(total as u64);
+        progress.set_position(done as u64);
+    };
+    let quantization = Quantization::Calibrate { scans: &inputs, choice: args.calibration, source: &label, progress: &mut update };
+    let compiled = tinylidar_compile::compile(graph, quantization, &codegen::Options::named("model")).with_context(|| format!("int8 compilation of {}", args.model.display()))?;
+    progress.finish_and_clear();
+    let plan::Plan::Int8(plan) = compiled.plan else { anyhow::bail!("not an int8 plan") };
+    let contract = plan.graph.metadata.contract();
+    let host = HostReference::new(plan.graph, &compiled.module.weights)?;
+    let recording = tinylidar_scans::open(&args.recording)?.read_scans(args.topic.as_deref(), |_, _| {})?;
+    let mut link = Link::open(&args.port)?;
+    let options = HilOptions { reply_timeout: std::time::Duration::from_secs_f64(args.timeout), max_scans: args.max_scans, time_budget: None };
+    let report = tinylidar_compile::with_host_firmware!(host, contract, |firmware| hil::run(&mut link, firmware, &recording.scans, &options))?;
+    println!(
+        "{} on the board ({}): {}/{} replies bit-identical to the host (int8 reference)",
+        report.board.name.as_str(),
+        args.port,
+        report.identical,
+        report.scans
+    );
+    for m in report.mismatches.iter().take(10) {
+        println!("  scan {}: board {:?}\n           host  {:?}", m.seq, m.board, m.host);
+    }
+    let s = &report.stats;
+    println!(
+        "board stats: {} frames ok, {} bad CRC, {} bad COBS, {} too long, {} bad version, {} unknown type, {} bad length, {} scans rejected, {} inferences",
+        s.frames_ok, s.bad_crc, s.bad_cobs, s.too_long, s.bad_version, s.unknown_type, s.bad_length, s.scans_rejected, s.inferences
+    );
+    print!("{}", report.latency_table(args.icount_shift));
+    anyhow::ensure!(report.mismatches.is_empty(), "{} of {} replies differ from the host's", report.mismatches.len(), report.scans);
     Ok(())
 }

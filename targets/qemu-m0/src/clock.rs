@@ -25,7 +25,7 @@ fn SysTick() {
     WRAPS.store(WRAPS.load(Ordering::Relaxed).wrapping_add(1), Ordering::Relaxed);
 }
 
-/// The running SysTick. Implements the firmware core's `Clock` (see src/main.rs).
+/// The running SysTick; the firmware core's `Clock`.
 pub struct SysTickClock {
     _syst: SYST,
 }
@@ -61,5 +61,11 @@ impl SysTickClock {
     /// Microseconds since [`SysTickClock::start`].
     pub fn now_us(&self) -> u64 {
         self.ticks() / TICKS_PER_US
+    }
+}
+
+impl tinylidar_runtime::firmware::Clock for SysTickClock {
+    fn now_us(&mut self) -> u64 {
+        SysTickClock::now_us(self)
     }
 }

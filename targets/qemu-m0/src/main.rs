@@ -1,9 +1,54 @@
-//! Placeholder until the firmware core lands (see bench.rs for the board layer in use).
+//! `tinylidar-qemu-m0`: the firmware. The firmware core (`tinylidar_runtime::firmware`) speaks the
+//! framed protocol on UART0: `Hello` -> `ModelInfo`, `Scan` -> `Command` (or `Rejected`), `GetStats`
+//! -> `Stats`; inference time comes from SysTick. The main loop also asks the core, every pass,
+//! for the command the actuators would get now (the last scan's, or neutral once no valid scan
+//! arrived within the scan timeout): this board has no servo or ESC, a Pico writes it to its PWM.
+//!
+//! Run it with `cargo run --release` (UART0 on stdin/stdout, see .cargo/config.toml), or let the host
+//! tool drive it: `tinylidar-compile hil MODEL.onnx --port tcp:127.0.0.1:PORT RECORDING` against
+//! QEMU started with `-serial tcp:127.0.0.1:PORT,server=on`.
 #![no_std]
 #![no_main]
-use tinylidar_qemu_m0 as _;
+
 use cortex_m_rt::entry;
+use tinylidar_qemu_m0::{model, SysTickClock, Uart0};
+use tinylidar_runtime::contract::HOKUYO_UST10LX;
+use tinylidar_runtime::firmware::Firmware;
+use tinylidar_runtime::{firmware_model, model_contract};
+
+/// The scans come from a Hokuyo UST-10LX (or a recording of one): 1081 beams.
+const SENSOR_BEAMS: usize = HOKUYO_UST10LX.beams;
+
+// The generated module behind the core's `Model` trait, with the module's precision (build.rs
+// tells int8 from fp32).
+#[cfg(model_int8)]
+firmware_model!(Net = model, Int8);
+#[cfg(not(model_int8))]
+firmware_model!(Net = model, Fp32);
+
 #[entry]
 fn main() -> ! {
-    loop {}
+    let (Some(mut uart), Some(core)) = (Uart0::take(), cortex_m::Peripherals::take()) else {
+        // Both are taken here first.
+        halt()
+    };
+    let mut clock = SysTickClock::start(core.SYST);
+    // The contract and sizes are the module's own constants, so this fails only for a module this
+    // sensor cannot feed; there is no one to tell but the host, which then sees no replies.
+    let Ok(mut firmware) = Firmware::<Net, SENSOR_BEAMS, { model::INPUT_LEN }>::new(Net::new(), model_contract!(model)) else {
+        halt()
+    };
+    loop {
+        // UART0's error type is Infallible.
+        let Ok(_) = firmware.poll(&mut uart, &mut clock);
+        let command = firmware.actuator_command(clock.now_us());
+        // Where a board sets its servo and ESC pulses; kept so the call is not optimised away.
+        core::hint::black_box(command);
+    }
+}
+
+fn halt() -> ! {
+    loop {
+        core::hint::spin_loop();
+    }
 }

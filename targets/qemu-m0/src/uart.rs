@@ -131,6 +131,13 @@ impl embedded_io::Write for Uart0 {
         Ok(buf.len())
     }
 
+    /// Overridden because the provided `write_all` panics if `write` returns `Ok(0)` (which this
+    /// one never does), and that panic path would fail the release link (src/panic.rs).
+    fn write_all(&mut self, buf: &[u8]) -> Result<(), Infallible> {
+        self.write_bytes(buf);
+        Ok(())
+    }
+
     /// Waits until the last byte has left the transmitter.
     fn flush(&mut self) -> Result<(), Infallible> {
         while read_register(STATE) & STATE_TX_FULL != 0 {}
