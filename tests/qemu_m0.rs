@@ -5,7 +5,9 @@
 //! - TinyLidarNet S, compiled to int8 here as the CLI compiles it and emitted with
 //!   `--target qemu-m0`: all 400 recorded scans, every reply bit for bit the one the firmware core
 //!   gives on the host with the compiler's int8 reference interpreter; then a corrupted and a
-//!   truncated frame get no reply and are counted in the board's Stats, and the link still works.
+//!   truncated frame get no reply and are counted in the board's Stats, and the link still works;
+//!   then, with no scans sent, the board's actuator state (GetActuator) keeps the last command
+//!   while it is within the scan timeout and is neutral with SCAN_TIMEOUT after it (the fail-safe).
 //! - TinyLidarNet L int8 (its committed generated module, emitted the same way): as many scans as
 //!   fit about 60 s, checked against the firmware core on the host running the workspace's host
 //!   build of the same module.
@@ -21,7 +23,8 @@ use std::time::Duration;
 
 use tinylidar_compile::hil::{self, HilOptions, HostReference, Link};
 use tinylidar_compile::{check, codegen, emit, plan, quantize, Quantization};
-use tinylidar_runtime::firmware::protocol::{DeviceMessage, Stats};
+use tinylidar_runtime::firmware::protocol::{fail_safe_code, DeviceMessage, HostMessage, Stats};
+use tinylidar_runtime::Command as DriveCommand;
 use tinylidar_runtime::firmware::Model as _;
 
 const RECORDING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/data/recorded_scans.mcap");
@@ -160,8 +163,34 @@ fn check_s<M: tinylidar_runtime::firmware::Model, const N: usize>(
     let after = hil::stats(link, timeout)?;
     assert_eq!(drops(&after), 2, "both broken frames are counted as dropped: {after:?}");
     assert_eq!(after.inferences, 401, "{after:?}");
+
+    // The fail-safe, on the board's clock: after the last valid scan the actuators keep its
+    // command while its age is within the scan timeout and are neutral (SCAN_TIMEOUT) once it is
+    // older. No scan is sent meanwhile; the board's SysTick runs on in QEMU's virtual time.
+    link.send(&hil::scan_frame(1003, &recording.scans[3])?)?;
+    let last = match link.receive(timeout)? {
+        Some(DeviceMessage::Command(reply)) => reply.command,
+        other => panic!("expected the command of scan 1003, got {other:?}"),
+    };
+    let timeout_us = firmware.command_config().scan_timeout_us;
+    let (mut driving, mut neutral) = (0, 0);
+    let deadline = std::time::Instant::now() + Duration::from_secs(60);
+    while neutral < 3 {
+        assert!(std::time::Instant::now() < deadline, "the board's clock did not pass the scan timeout ({driving} readings within it)");
+        let DeviceMessage::Actuator(state) = link.request(&HostMessage::GetActuator, "GetActuator", timeout)? else { panic!("expected Actuator") };
+        let age = state.now_us - state.last_scan_us;
+        if age <= timeout_us {
+            assert_eq!((state.command, state.fail_safe), (last, fail_safe_code::NONE), "age {age} us: still driving");
+            driving += 1;
+        } else {
+            assert_eq!((state.command, state.fail_safe), (DriveCommand::NEUTRAL, fail_safe_code::SCAN_TIMEOUT), "age {age} us > {timeout_us}: neutral");
+            neutral += 1;
+        }
+    }
+    assert!(driving > 0, "read at least once before the timeout");
     Ok(())
 }
+
 
 // The committed L int8 module, on the host: the same code the board runs, built for x86.
 tinylidar_runtime::firmware_model!(LHost = tinylidar::models::tinylidarnet_l_int8, Int8);
