@@ -32,7 +32,7 @@ pub const SENSOR_BEAMS: usize = tinylidar_runtime::contract::HOKUYO_UST10LX.beam
 /// Why a hardware-in-the-loop run stopped. Every variant says what to check.
 #[derive(Debug, thiserror::Error)]
 pub enum HilError {
-    #[error("cannot open {port}: {source}")]
+    #[error("cannot open {port}")]
     Open { port: String, source: std::io::Error },
     #[error("the link failed: {0}")]
     Io(#[from] std::io::Error),
