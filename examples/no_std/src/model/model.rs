@@ -37,6 +37,8 @@
 pub const SOURCE_MODEL: &str = "tiny_cnn.onnx";
 /// sha256 of the ONNX model's bytes.
 pub const SOURCE_SHA256: &str = "85646d06bb9668a37a911880de0b1f25aea845b0b7a0e5f830c4a727fe75ba47";
+/// `"int8"` or `"fp32"`: which arithmetic [`predict`] runs (drivers report it).
+pub const PRECISION: &str = "int8";
 /// Scan positions the model takes.
 pub const INPUT_LEN: usize = 16;
 /// Values per scan position (1 for a plain range scan).
