@@ -194,43 +194,13 @@ impl Model for HostReference {
             let params = self.graph.output_params();
             raw.iter()
                 .map(|&q| match self.graph.output_activation {
-                    Activation::Tanh => generated_tanh(params.dequantize(q)),
+                    Activation::Tanh => crate::codegen::tanh::tanh(params.dequantize(q)),
                     activation => activation.apply(params.dequantize(q)),
                 })
                 .collect()
         };
         Some([*outputs.first()?, *outputs.get(1)?])
     }
-}
-
-/// The tanh every generated module carries (compiler/src/codegen/math.rs, `emit_tanh`), operation
-/// for operation, so the host computes the board's bits; tests/qemu_m0.rs checks it end to end.
-fn generated_tanh(x: f32) -> f32 {
-    const TANH_SATURATION: f32 = 9.0;
-    let magnitude = if x < 0.0 { -x } else { x };
-    let t = if magnitude >= TANH_SATURATION { 1.0 } else { 1.0 - 2.0 / (generated_exp(2.0 * magnitude) + 1.0) };
-    if x < 0.0 {
-        -t
-    } else {
-        t
-    }
-}
-
-/// The generated modules' `exp` (see [`generated_tanh`]).
-fn generated_exp(x: f32) -> f32 {
-    const LOG2_E: f32 = core::f32::consts::LOG2_E;
-    const LN_2_HIGH: f32 = 0.693_145_75;
-    const LN_2_LOW: f32 = 1.428_606_8e-6;
-    const EXP_TAYLOR: [f32; 7] = [1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, 1.0 / 720.0];
-    const F32_EXPONENT_BIAS: i32 = 127;
-    const F32_MANTISSA_BITS: u32 = 23;
-    let k = (x * LOG2_E + 0.5) as i32;
-    let r = (x - k as f32 * LN_2_HIGH) - k as f32 * LN_2_LOW;
-    let mut polynomial = 0.0f32;
-    for coefficient in EXP_TAYLOR.iter().rev() {
-        polynomial = polynomial * r + coefficient;
-    }
-    polynomial * f32::from_bits(((k + F32_EXPONENT_BIAS) as u32) << F32_MANTISSA_BITS)
 }
 
 /// How a run goes.

@@ -18,6 +18,8 @@ mod fp32;
 pub mod helpers;
 pub mod int8;
 mod math;
+/// The generated modules' `tanh`, compiled into the compiler too: host tools use the same bits.
+pub mod tanh;
 
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
