@@ -5,9 +5,11 @@
 //! and MLP model, fp32 and int8, on inputs the optimiser cannot see (`black_box`). Its panic
 //! handler calls a function that does not exist, so the link fails if any panic survived
 //! optimisation. Built `--release` (opt-level "s" and 3, with and without LTO: what a board crate
-//! would use); the error names the undefined symbol and the function that still panics.
+//! would use), and for `riscv32imc-unknown-none-elf` (the ESP32-C3) with targets/esp32c3's
+//! profile; the error names the undefined symbol and the function that still panics.
 //!
-//! Needs the target: `rustup target add thumbv6m-none-eabi` (.ci/run installs it).
+//! Needs the targets: `rustup target add thumbv6m-none-eabi riscv32imc-unknown-none-elf` (.ci/run
+//! installs them).
 
 use std::path::Path;
 use std::process::Command;
@@ -124,7 +126,13 @@ fn no_panic_is_reachable_from_the_firmware_core() {
     std::fs::write(crate_dir.join("src/main.rs"), main).expect("write main.rs");
 
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    for (opt_level, lto) in [("\"s\"", true), ("3", false)] {
+    // thumbv6m (the Pico, qemu-m0) at both optimisation levels; riscv32imc (the ESP32-C3) with the
+    // targets/esp32c3 profile: opt-level 3, fat LTO.
+    for (target, opt_level, lto) in [
+        ("thumbv6m-none-eabi", "\"s\"", "true"),
+        ("thumbv6m-none-eabi", "3", "false"),
+        ("riscv32imc-unknown-none-elf", "3", "\"fat\""),
+    ] {
         let manifest = format!(
             "[package]\nname = \"firmware-no-panic\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n\
              [dependencies]\ntinylidar-runtime = {{ path = {:?} }}\n\n\
@@ -133,7 +141,7 @@ fn no_panic_is_reachable_from_the_firmware_core() {
         );
         std::fs::write(crate_dir.join("Cargo.toml"), manifest).expect("write Cargo.toml");
         let output = Command::new(&cargo)
-            .args(["build", "--release", "--offline", "--target", "thumbv6m-none-eabi"])
+            .args(["build", "--release", "--offline", "--target", target])
             .current_dir(&crate_dir)
             .env("CARGO_TARGET_DIR", crate_dir.join("target"))
             .env_remove("RUSTFLAGS")
@@ -142,9 +150,9 @@ fn no_panic_is_reachable_from_the_firmware_core() {
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(
             output.status.success(),
-            "opt-level {opt_level}, lto {lto}: the firmware binary did not link (an undefined \
+            "{target}, opt-level {opt_level}, lto {lto}: the firmware binary did not link (an undefined \
              `a_panic_is_reachable_on_the_firmware_path` means a panic is reachable; is the \
-             thumbv6m-none-eabi target installed?):\n{stderr}"
+             {target} target installed?):\n{stderr}"
         );
     }
 }

@@ -148,8 +148,7 @@ fn target_host_writes_a_complete_crate_and_refuses_a_foreign_folder() {
 /// The template and example crates carry a committed copy of `tiny_cnn.onnx` compiled to int8 so
 /// they build as they are; it must be what the compiler writes today. To refresh it after a code
 /// generator change: `cargo run -p tinylidar-compile -- tests/data/models/tiny_cnn.onnx -o
-/// targets/host/src/model/model.rs` and the same for `targets/pico/src/model/model.rs` and
-/// `examples/no_std/src/model/model.rs`.
+/// targets/host/src/model/model.rs` and the same for the other folders this test lists.
 #[test]
 fn committed_default_models_are_current() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_default_model");
@@ -158,7 +157,14 @@ fn committed_default_models_are_current() {
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let fresh = files(&dir);
     assert!(fresh.iter().any(|(name, _)| name == "model.rs"), "model.rs written");
-    for folder in ["targets/host/src/model", "targets/pico/src/model", "targets/qemu-m0/src/model", "examples/no_std/src/model"] {
+    for folder in [
+        "targets/host/src/model",
+        "targets/pico/src/model",
+        "targets/qemu-m0/src/model",
+        "targets/esp32c3/src/model",
+        "targets/esp32s3/src/model",
+        "examples/no_std/src/model",
+    ] {
         let committed = files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(folder));
         assert!(committed == fresh, "{folder} is not what the compiler writes for tests/data/models/tiny_cnn.onnx today; regenerate it (see this test's doc)");
     }

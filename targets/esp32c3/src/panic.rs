@@ -11,8 +11,9 @@
 //! report a CPU exception by panicking) and its GPIO interrupt dispatch (measured with that
 //! handler: about 30 calls into `core::panicking`, all in esp-hal, esp-rom-sys and `core`'s
 //! formatting). The paths that run per frame outside esp-hal, the firmware core and the
-//! generated model, are proven panic-free for this core's instruction set (riscv32imc) by the
-//! tinylidar repository's tests/firmware_no_panic.rs, with the same profile as this crate's.
+//! generated model, are proven panic-free by the tinylidar repository's
+//! tests/firmware_no_panic.rs for the ESP32-C3's instruction set (riscv32imc, with this crate's
+//! profile) and the Cortex-M0+'s; not for the ESP32-S3's Xtensa, which upstream Rust cannot build.
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
