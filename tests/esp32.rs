@@ -20,8 +20,8 @@
 //! - Snapshots (snapshots/, `cargo insta review`) of what `--target esp32s3` and `--target esp32c3`
 //!   write for tiny_cnn: the file list and every file's contents but the model's and Cargo.lock's.
 //!
-//! The C3 builds share one target folder of their own; they build a binary at the same path, so
-//! they are serialised by [`BUILD`]. Needs the `riscv32imc-unknown-none-elf` target and the
+//! The C3 builds share one target folder of their own and run in one staging folder ([`staged`]);
+//! they build a binary at the same path, so they are serialised by [`BUILD`]. Needs the `riscv32imc-unknown-none-elf` target and the
 //! template's dependencies fetched (`.ci/run` does both).
 
 use std::path::{Path, PathBuf};
@@ -77,6 +77,43 @@ fn build_release(dir: &Path) -> Result<String, String> {
     }
 }
 
+/// Copies the crate at `dir` to the one folder all C3 builds run in, rewriting only the files whose
+/// contents differ (and removing files `dir` does not have), its runtime path dependency made
+/// absolute. Building every crate from the same folder is what makes cargo rebuild when a file
+/// changed: two crates of the same name, each its own workspace, get the same artifact hash in a
+/// shared target folder, and cargo judges freshness by the files' times, so building a second
+/// crate whose files are older than the first one's build would reuse the first one's ELF.
+fn staged(dir: &Path) -> PathBuf {
+    let stage = Path::new(env!("CARGO_TARGET_TMPDIR")).join("esp32c3-stage");
+    let wanted: Vec<(String, Vec<u8>)> = files(dir)
+        .into_iter()
+        .map(|(name, bytes)| {
+            if name == "Cargo.toml" {
+                let runtime = root().join("runtime").canonicalize().expect("runtime");
+                let text = String::from_utf8(bytes).expect("UTF-8").replace("\"../../runtime\"", &format!("{:?}", runtime.display().to_string()));
+                (name, text.into_bytes())
+            } else {
+                (name, bytes)
+            }
+        })
+        .collect();
+    if stage.is_dir() {
+        for (name, _) in files(&stage) {
+            if !wanted.iter().any(|(n, _)| *n == name) {
+                std::fs::remove_file(stage.join(&name)).expect("remove a stale file");
+            }
+        }
+    }
+    for (name, bytes) in &wanted {
+        let path = stage.join(name);
+        std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
+        if std::fs::read(&path).ok().as_ref() != Some(bytes) {
+            std::fs::write(&path, bytes).expect("write");
+        }
+    }
+    stage
+}
+
 /// Builds `dir` in release and requires a clean build (success, no warnings, no nightly feature),
 /// then reads the ELF's sections.
 fn assert_builds_clean(dir: &Path) -> Footprint {
@@ -85,7 +122,7 @@ fn assert_builds_clean(dir: &Path) -> Footprint {
             assert!(!String::from_utf8_lossy(&bytes).contains("#![feature"), "{name} uses a nightly feature");
         }
     }
-    match build_release(dir) {
+    match build_release(&staged(dir)) {
         Ok(stderr) => assert!(!stderr.contains("warning"), "{} builds without warnings:\n{stderr}", dir.display()),
         Err(stderr) => panic!("{} failed to build (the target is `rustup target add riscv32imc-unknown-none-elf`):\n{stderr}", dir.display()),
     }

@@ -204,11 +204,11 @@ fn main() -> ! {
 }
 
 /// Sets a channel's pulse width, rounded to the nearest LEDC step.
-fn set_pulse<'a>(channel: &mut channel::Channel<'a, LowSpeed>, pulse_us: u16) {
+fn set_pulse(channel: &mut channel::Channel<'_, LowSpeed>, pulse_us: u16) {
     const PERIOD_US: u32 = actuators::PERIOD_US as u32;
     let steps = (u32::from(pulse_us) * PWM_STEPS + PERIOD_US / 2) / PERIOD_US;
-    // A pulse is at most 2 ms of the 20 ms period, so `steps` fits in 16 bits; the driver's only
-    // error is "not configured", which the set-up above rules out.
+    // A pulse is at most 2 ms of the 20 ms period, so `steps` fits in 16 bits. esp-hal's
+    // `set_duty_cycle` clamps to the timer's range and returns `Ok` always.
     let _ = channel.set_duty_cycle(steps as u16);
 }
 
