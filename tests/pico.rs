@@ -20,7 +20,8 @@
 //! The crates share one target folder of their own (the running `cargo test` holds the
 //! workspace's build lock), so the HAL and the runtime compile once; each model is a rebuild of
 //! the firmware crate only. They all build a binary `tinylidar-pico` at the same path, so the
-//! builds and reads of it are serialised by [`BUILD`]. Needs the `thumbv6m-none-eabi` target and
+//! builds and reads of it are serialised by [`BUILD`], and all from one folder ([`staged`]): built
+//! in place, a crate whose files are older than the previous build would get that build's ELF. Needs the `thumbv6m-none-eabi` target and
 //! the template's dependencies fetched (`.ci/run` does both).
 
 use std::fmt::Write as _;
@@ -104,7 +105,7 @@ fn assert_builds_clean(dir: &Path) {
 #[test]
 fn pico_template_builds_as_committed() {
     let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
-    assert_builds_clean(&root().join("targets/pico"));
+    assert_builds_clean(&staged(&root().join("targets/pico"), &size_crate_dir()));
     let fw = Firmware::of_elf(&elf()).unwrap_or_else(|e| panic!("{e}"));
     // The firmware core and the model are linked, not optimised away: the model's weights file
     // is in flash, and the protocol's frame decoder is code.
@@ -186,9 +187,52 @@ fn examples_pico_l_is_what_the_compiler_emits_today_and_builds() {
     }
 
     let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
-    assert_builds_clean(&example);
+    assert_builds_clean(&staged(&example, &size_crate_dir()));
     let fw = Firmware::of_elf(&elf()).unwrap_or_else(|e| panic!("{e}"));
+    // The ELF is L's, not an earlier build's left in the shared target folder: its weights are in it.
+    let weights = std::fs::metadata(example.join("src/model/model.weights.bin")).expect("weights").len();
+    assert!(fw.footprint.section(".rodata") >= weights, "the L weights ({weights} B) are in .rodata");
     assert!(fw.footprint.flash() <= FLASH_BYTES && fw.footprint.ram() <= RAM_BYTES, "fits the Pico");
+}
+
+/// The one folder every firmware build of this file runs in (the example, and the template with
+/// each committed module): two standalone crates of the same name share an artifact hash in one
+/// target folder, and cargo judges freshness by file times, so building a second crate whose files
+/// are older than the first one's build would reuse the first one's ELF. In one folder, a changed
+/// file is rewritten (a new mtime) and cargo rebuilds.
+fn size_crate_dir() -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join("pico-size")
+}
+
+/// Copies the crate `dir` into `stage` (the path dependencies that leave the crate, `"../../..."`,
+/// made absolute), rewriting only the files whose contents differ and removing the ones `dir` lacks.
+fn staged(dir: &Path, stage: &Path) -> PathBuf {
+    let root_prefix = format!("\"{}/", root().canonicalize().expect("source tree").display());
+    let wanted: Vec<(String, Vec<u8>)> = files(dir)
+        .into_iter()
+        .map(|(name, bytes)| {
+            if name == "Cargo.toml" {
+                (name, String::from_utf8(bytes).expect("UTF-8").replace("\"../../", &root_prefix).into_bytes())
+            } else {
+                (name, bytes)
+            }
+        })
+        .collect();
+    if stage.is_dir() {
+        for (name, _) in files(stage) {
+            if !wanted.iter().any(|(n, _)| *n == name) {
+                std::fs::remove_file(stage.join(&name)).expect("remove a stale file");
+            }
+        }
+    }
+    for (name, bytes) in &wanted {
+        let path = stage.join(name);
+        std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
+        if std::fs::read(&path).ok().as_ref() != Some(bytes) {
+            std::fs::write(&path, bytes).expect("write");
+        }
+    }
+    stage.to_path_buf()
 }
 
 /// The stack reserve memory.x asserts at link time (`STACK_RESERVE = <n>K;`), bytes.
@@ -240,7 +284,7 @@ fn every_bundled_model_fits_the_pico() {
         .collect();
     stems.sort();
     assert!(stems.len() >= 6, "the bundled models: {stems:?}");
-    let crate_dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("pico-size");
+    let crate_dir = size_crate_dir();
     let mut table = format!(
         "tinylidar-pico (targets/pico, release: opt-level 3, fat LTO) per bundled model; flash <= {} KiB, RAM {} KiB, stack reserve {} B (memory.x)\n\n\
          {:<22} {:>6} {:>9} {:>9} {:>8} {:>8} {:>8} {:>7}  {}\n",
