@@ -2,7 +2,7 @@
 //!
 //! - The template builds as it is in the repository (`cargo build --release`, its committed
 //!   default model `tests/data/models/tiny_cnn.onnx` in int8), without warnings. The release
-//!   build links only if no panic path is left (the template's `src/panic.rs`).
+//!   build links only if no panic path is left (tinylidar-panic-never).
 //! - `examples/pico-l/` is the crate `tinylidar-compile models/tinylidarnet_l.onnx --target pico
 //!   --out DIR` writes today from the repository's root (int8, calibrated on the bundled recorded
 //!   scans as the CLI does without `--scans`), up to the source tree's absolute path, which the
@@ -94,7 +94,7 @@ fn assert_builds_clean(dir: &Path) {
         Ok(stderr) => assert!(!stderr.contains("warning"), "{} builds without warnings:\n{stderr}", dir.display()),
         Err(stderr) => panic!(
             "{} failed to build (the target is `rustup target add thumbv6m-none-eabi`; an undefined \
-             `tinylidar_pico_panic_is_reachable` is a panic path, see targets/pico/README.md):\n{stderr}",
+             `tinylidar_panic_is_reachable` is a panic path, see targets/pico/README.md):\n{stderr}",
             dir.display()
         ),
     }

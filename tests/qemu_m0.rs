@@ -13,7 +13,7 @@
 //!   build of the same module.
 //!
 //! The firmware crates are release builds (opt-level 3, fat LTO): they link only if no panic path
-//! is reachable (targets/qemu-m0/src/panic.rs), so these builds are also that proof. Built with
+//! is reachable (runtime/panic-never), so these builds are also that proof. Built with
 //! `--offline` (.ci/run fetches the template's dependencies) in target folders of their own.
 //! QEMU must be installed: the test fails, naming the package, if it is not.
 
@@ -61,7 +61,7 @@ fn build_firmware(dir: &Path) -> PathBuf {
     let stderr = String::from_utf8_lossy(&build.stderr);
     assert!(
         build.status.success(),
-        "building {} failed (`tinylidar_panic_is_reachable` undefined = a panic path survives; see targets/qemu-m0/src/panic.rs):\n{stderr}",
+        "building {} failed (`tinylidar_panic_is_reachable` undefined = a panic path survives; see runtime/panic-never):\n{stderr}",
         dir.display()
     );
     assert!(!stderr.contains("warning"), "builds without warnings:\n{stderr}");

@@ -122,7 +122,7 @@ fn measure(root: &Path, module_path: &Path, scan: &tinylidar_scans::Scan, work_d
     };
     let mut output = build(&[])?;
     let mut panics = false;
-    // The link-time proof of panic freedom (targets/qemu-m0/src/panic.rs) failed: measure anyway,
+    // The link-time proof of panic freedom (runtime/panic-never) failed: measure anyway,
     // with a spinning panic handler, and say so in the table.
     if !output.status.success() && String::from_utf8_lossy(&output.stderr).contains(PANIC_SYMBOL) {
         panics = true;

@@ -30,7 +30,9 @@
 #![no_main]
 
 mod actuators;
-mod panic;
+
+// The panic handler: a release build links only if no panic path is reachable.
+use tinylidar_panic_never as _;
 
 // The generated module's whole API (int8 entry points, metadata constants) stays available to
 // whoever edits this firmware; it uses a part of it.
@@ -109,7 +111,7 @@ impl Clock for TimerClock {
 /// The UART's transmit half as the firmware core's byte sink: writes every byte, waiting while
 /// the transmit FIFO is full (a reply frame is at most `MAX_REPLY_FRAME` bytes, about 1 ms at
 /// 921 600 baud). Byte by byte through embedded-hal-nb's one-word `write`, because the bulk paths
-/// have panic paths the optimiser does not remove (the check in src/panic.rs found them):
+/// have panic paths the optimiser does not remove (the panic check, tinylidar-panic-never, found them):
 /// embedded-io's default `write_all` slices the rest of the buffer by what `write` returned and
 /// panics on `Ok(0)`, and the HAL's `write_raw` behind its `write`/`write_full_blocking` slices
 /// `&data[bytes_written..]`.
@@ -153,7 +155,7 @@ fn main() -> ! {
     static mut FIRMWARE: MaybeUninit<PicoFirmware> = MaybeUninit::uninit();
     // Not `Peripherals::take()`: it runs a critical section, and rp2040-hal's (on the SIO
     // spinlocks) has a panic path, `unreachable!` on a CPUID register value other than 0 or 1
-    // (`Sio::core`), which the panic check (src/panic.rs) rejects.
+    // (`Sio::core`), which the panic check (tinylidar-panic-never) rejects.
     // SAFETY: the entry function runs once, before anything else could take the peripherals.
     let mut pac = unsafe { pac::Peripherals::steal() };
     let mut watchdog = hal::Watchdog::new(pac.WATCHDOG);

@@ -10,8 +10,10 @@
 
 pub mod clock;
 pub mod config;
-pub mod panic;
 pub mod uart;
+
+// The panic handler: a release build links only if no panic path is reachable.
+use tinylidar_panic_never as _;
 
 /// The generated model (`tinylidar-compile MODEL --target qemu-m0` writes it here).
 #[path = "model/model.rs"]

@@ -132,7 +132,7 @@ impl embedded_io::Write for Uart0 {
     }
 
     /// Overridden because the provided `write_all` panics if `write` returns `Ok(0)` (which this
-    /// one never does), and that panic path would fail the release link (src/panic.rs).
+    /// one never does), and that panic path would fail the release link (tinylidar-panic-never).
     fn write_all(&mut self, buf: &[u8]) -> Result<(), Infallible> {
         self.write_bytes(buf);
         Ok(())
