@@ -119,6 +119,7 @@ pub mod layout;
 pub mod median;
 pub mod pipeline;
 pub mod resample;
+pub mod text;
 
 pub use command::{
     map_outputs, Command, CommandConfig, CommandMapper, CommandOutput, LinearMap,

@@ -31,6 +31,7 @@ use core::hint::black_box;
 use cortex_m_rt::entry;
 use tinylidar_qemu_m0::config::{INPUT_VALUES, MODEL_LAYOUT, RANGE_MAX_M};
 use tinylidar_qemu_m0::{model, SysTickClock, Uart0};
+use tinylidar_runtime::text::TextLine;
 use tinylidar_runtime::{clip, interpolate_invalid, resample, BeamLayout};
 
 /// The most beams a scan may have (a Hokuyo UST-10LX has 1081).
@@ -40,6 +41,9 @@ const CALIBRATION_ITERATIONS: [u32; 2] = [100_000, 1_100_000];
 const CALIBRATION_LOOP_INSTRUCTIONS: u32 = 2;
 /// Bytes before the ranges: beams (u16) and three f32.
 const HEADER_BYTES: usize = 2 + 3 * 4;
+/// The longest line sent.
+const LINE_BYTES: usize = 160;
+type Line = TextLine<LINE_BYTES>;
 
 #[entry]
 fn main() -> ! {
@@ -52,9 +56,12 @@ fn main() -> ! {
     let clock = SysTickClock::start(core.SYST);
     let result = run(&mut uart, &clock);
     if let Err(reason) = result {
-        line(&mut uart, &[b"error ", reason.as_bytes()]);
+        let mut text = Line::new();
+        text.push(b"error ");
+        text.push(reason.as_bytes());
+        send(&mut uart, &text);
     }
-    line(&mut uart, &[b"done"]);
+    uart.write_bytes(b"done\n");
     loop {
         core::hint::spin_loop();
     }
@@ -73,7 +80,7 @@ fn run(uart: &mut Uart0, clock: &SysTickClock) -> Result<(), &'static str> {
         text.number(u64::from(iterations * CALIBRATION_LOOP_INSTRUCTIONS));
         text.number(*ticks);
     }
-    text.send(uart);
+    send(uart, &text);
     let precision: &[u8] = if cfg!(model_int8) { b"int8" } else { b"fp32" };
     let mut text = Line::new();
     text.push(b"model ");
@@ -81,7 +88,7 @@ fn run(uart: &mut Uart0, clock: &SysTickClock) -> Result<(), &'static str> {
     text.push(b" ");
     text.push(precision);
     text.number(model::MACS as u64);
-    text.send(uart);
+    send(uart, &text);
 
     let mut header = [0u8; HEADER_BYTES];
     uart.read_bytes(&mut header);
@@ -122,7 +129,7 @@ fn run(uart: &mut Uart0, clock: &SysTickClock) -> Result<(), &'static str> {
     let mut text = Line::new();
     text.push(b"outputs");
     outputs.iter().for_each(|y| text.hex(y.to_bits()));
-    text.send(uart);
+    send(uart, &text);
     Ok(())
 }
 
@@ -157,70 +164,11 @@ fn report(uart: &mut Uart0, what: &[u8], ticks: u64) {
     let mut text = Line::new();
     text.push(what);
     text.number(ticks);
-    text.send(uart);
+    send(uart, &text);
 }
 
-fn line(uart: &mut Uart0, parts: &[&[u8]]) {
-    // Byte by byte rather than embedded-io's `write_all`, whose `&buf[n..]` keeps a bounds check.
-    parts.iter().for_each(|part| uart.write_bytes(part));
+/// Sends the line and its newline, byte by byte (embedded-io's `write_all` keeps a bounds check).
+fn send(uart: &mut Uart0, text: &Line) {
+    uart.write_bytes(text.as_bytes());
     uart.write_bytes(b"\n");
-}
-
-/// A text line built without `core::fmt` (whose formatting machinery keeps panic paths alive).
-struct Line {
-    bytes: [u8; LINE_BYTES],
-    len: usize,
-}
-
-const LINE_BYTES: usize = 160;
-
-impl Line {
-    fn new() -> Self {
-        Line { bytes: [0; LINE_BYTES], len: 0 }
-    }
-
-    /// Appends what fits; a line is cut, never overrun.
-    fn push(&mut self, text: &[u8]) {
-        for &byte in text {
-            if let Some(slot) = self.bytes.get_mut(self.len) {
-                *slot = byte;
-                self.len += 1;
-            }
-        }
-    }
-
-    /// ` <decimal>`.
-    fn number(&mut self, mut value: u64) {
-        let mut digits = [0u8; 20];
-        let mut count = 0;
-        loop {
-            if let Some(slot) = digits.get_mut(count) {
-                *slot = b'0' + (value % 10) as u8;
-            }
-            count += 1;
-            value /= 10;
-            if value == 0 || count == digits.len() {
-                break;
-            }
-        }
-        self.push(b" ");
-        for index in (0..count).rev() {
-            if let Some(&digit) = digits.get(index) {
-                self.push(&[digit]);
-            }
-        }
-    }
-
-    /// ` <8 hex digits>`.
-    fn hex(&mut self, value: u32) {
-        const HEX: &[u8; 16] = b"0123456789abcdef";
-        self.push(b" ");
-        for shift in (0..8).rev() {
-            self.push(&[HEX[((value >> (shift * 4)) & 0xf) as usize]]);
-        }
-    }
-
-    fn send(&self, uart: &mut Uart0) {
-        line(uart, &[self.bytes.get(..self.len).unwrap_or(&[])]);
-    }
 }
