@@ -1,220 +1,35 @@
 //! The `qemu-m0` target end to end: the firmware core and a generated model built for
 //! thumbv6m-none-eabi (the RP2040's instruction set), run by `qemu-system-arm -M mps2-an385
 //! -icount shift=0` with UART0 on a pipe, driven by the `tinylidar-compile hil` code path.
-//!
-//! - TinyLidarNet S, compiled to int8 here as the CLI compiles it and emitted with
-//!   `--target qemu-m0`: all 400 recorded scans, every reply bit for bit the one the firmware core
-//!   gives on the host with the compiler's int8 reference interpreter; then a corrupted and a
-//!   truncated frame get no reply and are counted in the board's Stats, and the link still works;
-//!   then, with no scans sent, the board's actuator state (GetActuator) keeps the last command
-//!   while it is within the scan timeout and is neutral with SCAN_TIMEOUT after it (the fail-safe).
-//! - TinyLidarNet L int8 (its committed generated module, emitted the same way): as many scans as
-//!   fit about 60 s, checked against the firmware core on the host running the workspace's host
-//!   build of the same module.
-//!
-//! The firmware crates are release builds (opt-level 3, fat LTO): they link only if no panic path
-//! is reachable (runtime/panic-never), so these builds are also that proof. Built with
-//! `--offline` (.ci/run fetches the template's dependencies) in target folders of their own.
-//! QEMU must be installed: the test fails, naming the package, if it is not.
+//! The checks, shared with tests/qemu_rv32.rs, are described in tests/qemu/mod.rs: S int8 on all 400
+//! recorded scans against the compiler's int8 reference, broken frames dropped and counted, the
+//! fail-safe on the board's SysTick clock; L int8 against the host build of the same module within
+//! a time budget.
 
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+mod qemu;
+
 use std::time::Duration;
 
-use tinylidar_compile::hil::{self, HilOptions, HostReference, Link};
-use tinylidar_compile::{check, codegen, emit, plan, quantize, Quantization};
-use tinylidar_runtime::firmware::protocol::{fail_safe_code, DeviceMessage, HostMessage, Stats};
-use tinylidar_runtime::Command as DriveCommand;
-use tinylidar_runtime::firmware::Model as _;
+use qemu::Board;
 
-const RECORDING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/data/recorded_scans.mcap");
-const QEMU: &str = "qemu-system-arm";
+const QEMU_M0: Board = Board {
+    target: "qemu-m0",
+    triple: "thumbv6m-none-eabi",
+    firmware: "tinylidar-qemu-m0",
+    qemu: "qemu-system-arm",
+    qemu_package: "qemu-system-arm",
+    qemu_args: &["-M", "mps2-an385", "-icount", "shift=0", "-nographic", "-monitor", "none", "-chardev", "stdio,id=uart0,signal=off", "-serial", "chardev:uart0"],
+};
+
 /// About how long the L run streams scans.
 const L_BUDGET: Duration = Duration::from_secs(60);
 
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn require_qemu() {
-    let found = Command::new(QEMU).arg("--version").output().is_ok_and(|o| o.status.success());
-    assert!(found, "{QEMU} is not installed: `apt-get install qemu-system-arm` (Debian/Ubuntu; .ci/run does this)");
-}
-
-fn recording() -> tinylidar_scans::Recording {
-    tinylidar_scans::open(RECORDING).and_then(|bag| bag.read_scans(None, |_, _| {})).expect("bundled recording")
-}
-
-/// Builds the firmware of the crate in `dir` (release, offline, its own target folder).
-fn build_firmware(dir: &Path) -> PathBuf {
-    let name = dir.file_name().expect("a crate folder").to_string_lossy().into_owned();
-    let target_dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("qemu-m0-build").join(name);
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    // From the crate's folder: its .cargo/config.toml selects thumbv6m-none-eabi.
-    let build = Command::new(cargo)
-        .args(["build", "--release", "--quiet", "--offline", "--bin", "tinylidar-qemu-m0"])
-        .current_dir(dir)
-        .env("CARGO_TARGET_DIR", &target_dir)
-        .env_remove("RUSTFLAGS")
-        .output()
-        .expect("cargo runs");
-    let stderr = String::from_utf8_lossy(&build.stderr);
-    assert!(
-        build.status.success(),
-        "building {} failed (`tinylidar_panic_is_reachable` undefined = a panic path survives; see runtime/panic-never):\n{stderr}",
-        dir.display()
-    );
-    assert!(!stderr.contains("warning"), "builds without warnings:\n{stderr}");
-    target_dir.join("thumbv6m-none-eabi/release/tinylidar-qemu-m0")
-}
-
-/// QEMU running `elf`, killed on drop.
-struct Qemu(Child);
-
-impl Drop for Qemu {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
-
-/// Starts the firmware under QEMU with UART0 on a pipe, and the link to it.
-fn start(elf: &Path) -> (Qemu, Link) {
-    let mut child = Command::new(QEMU)
-        .args(["-M", "mps2-an385", "-icount", "shift=0", "-nographic", "-monitor", "none"])
-        .args(["-chardev", "stdio,id=uart0,signal=off", "-serial", "chardev:uart0", "-kernel"])
-        .arg(elf)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .expect("qemu-system-arm starts");
-    let (stdout, stdin) = (child.stdout.take().expect("piped"), child.stdin.take().expect("piped"));
-    (Qemu(child), Link::new(stdout, stdin))
-}
-
-fn emit_module(module: &codegen::Module, model: &Path, dir: &Path) {
-    let _ = std::fs::remove_dir_all(dir);
-    let spec = emit::target::TargetSpec { target: "qemu-m0", source_tree: root(), model };
-    emit::target::emit_crate(&spec, module, dir).expect("emits the qemu-m0 crate");
-}
-
-fn drops(s: &Stats) -> u32 {
-    s.bad_crc + s.bad_cobs + s.too_long + s.bad_version + s.unknown_type + s.bad_length
-}
-
 #[test]
 fn tinylidarnet_s_int8_under_qemu_matches_the_host_bit_for_bit_and_drops_broken_frames() {
-    require_qemu();
-    // Compiled as `tinylidar-compile models/tinylidarnet_s.onnx --target qemu-m0` compiles it
-    // (calibration on the bundled scans, `best`).
-    let model = root().join("models/tinylidarnet_s.onnx");
-    let graph = tinylidar_compile::import::import_path(&model).expect("imports");
-    let recording = recording();
-    let inputs = check::model_inputs(&recording, &graph.metadata).expect("preprocess");
-    let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
-    let compiled = tinylidar_compile::compile(graph, calibrate, &codegen::Options::named("model")).expect("int8");
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emitted-qemu-m0-tinylidarnet_s");
-    emit_module(&compiled.module, &model, &dir);
-    let elf = build_firmware(&dir);
-    let plan::Plan::Int8(plan) = compiled.plan else { panic!("int8 plan") };
-    let contract = plan.graph.metadata.contract();
-    let host = HostReference::new(plan.graph, &compiled.module.weights).expect("host model");
-
-    let (_qemu, mut link) = start(&elf);
-    let options = HilOptions::default();
-    let result = tinylidar_compile::with_host_firmware!(host, contract, |firmware| check_s(&mut link, firmware, &recording, &options));
-    result.expect("the hil run");
+    qemu::s_int8_matches_the_reference_and_drops_broken_frames(&QEMU_M0);
 }
-
-/// The S run: all scans, then the broken frames.
-fn check_s<M: tinylidar_runtime::firmware::Model, const N: usize>(
-    link: &mut Link,
-    firmware: &mut tinylidar_runtime::firmware::Firmware<M, { hil::SENSOR_BEAMS }, N>,
-    recording: &tinylidar_scans::Recording,
-    options: &HilOptions,
-) -> Result<(), hil::HilError> {
-    let timeout = options.reply_timeout;
-    let report = hil::run(link, firmware, &recording.scans, options)?;
-    assert_eq!(report.scans, recording.scans.len(), "every scan answered");
-    assert!(report.mismatches.is_empty(), "replies differ from the host: {:#?}", &report.mismatches[..report.mismatches.len().min(3)]);
-    assert_eq!(report.identical, 400);
-    assert_eq!(report.stats.inferences, 400, "{:?}", report.stats);
-    assert_eq!((drops(&report.stats), report.stats.scans_rejected), (0, 0), "{:?}", report.stats);
-    assert!(report.inference_us.iter().all(|&us| us > 0), "inference time is measured");
-    println!("{}", report.latency_table(Some(0)));
-
-    // A corrupted frame (one byte changed, not into a delimiter) and a truncated one (its
-    // second half lost; the next frame's leading delimiter ends it) get no reply and are
-    // counted; the scan after them is answered as the host answers it.
-    let mut corrupted = hil::scan_frame(1000, &recording.scans[0])?;
-    let middle = corrupted.len() / 2;
-    corrupted[middle] = if corrupted[middle] == 0x01 { 0x02 } else { corrupted[middle] ^ 0x01 };
-    let truncated = hil::scan_frame(1001, &recording.scans[1])?;
-    let truncated = &truncated[..truncated.len() / 2];
-    let good = hil::scan_frame(1002, &recording.scans[2])?;
-    link.send(&corrupted)?;
-    link.send(truncated)?;
-    link.send(&good)?;
-    match link.receive(timeout)? {
-        Some(DeviceMessage::Command(reply)) => assert_eq!(reply.seq, 1002, "no reply to the broken frames"),
-        other => panic!("expected the command of scan 1002, got {other:?}"),
-    }
-    let after = hil::stats(link, timeout)?;
-    assert_eq!(drops(&after), 2, "both broken frames are counted as dropped: {after:?}");
-    assert_eq!(after.inferences, 401, "{after:?}");
-
-    // The fail-safe, on the board's clock: after the last valid scan the actuators keep its
-    // command while its age is within the scan timeout and are neutral (SCAN_TIMEOUT) once it is
-    // older. No scan is sent meanwhile; the board's SysTick runs on in QEMU's virtual time.
-    link.send(&hil::scan_frame(1003, &recording.scans[3])?)?;
-    let last = match link.receive(timeout)? {
-        Some(DeviceMessage::Command(reply)) => reply.command,
-        other => panic!("expected the command of scan 1003, got {other:?}"),
-    };
-    let timeout_us = firmware.command_config().scan_timeout_us;
-    let (mut driving, mut neutral) = (0, 0);
-    let deadline = std::time::Instant::now() + Duration::from_secs(60);
-    while neutral < 3 {
-        assert!(std::time::Instant::now() < deadline, "the board's clock did not pass the scan timeout ({driving} readings within it)");
-        let DeviceMessage::Actuator(state) = link.request(&HostMessage::GetActuator, "GetActuator", timeout)? else { panic!("expected Actuator") };
-        let age = state.now_us - state.last_scan_us;
-        if age <= timeout_us {
-            assert_eq!((state.command, state.fail_safe), (last, fail_safe_code::NONE), "age {age} us: still driving");
-            driving += 1;
-        } else {
-            assert_eq!((state.command, state.fail_safe), (DriveCommand::NEUTRAL, fail_safe_code::SCAN_TIMEOUT), "age {age} us > {timeout_us}: neutral");
-            neutral += 1;
-        }
-    }
-    assert!(driving > 0, "read at least once before the timeout");
-    Ok(())
-}
-
-
-// The committed L int8 module, on the host: the same code the board runs, built for x86.
-tinylidar_runtime::firmware_model!(LHost = tinylidar::models::tinylidarnet_l_int8);
 
 #[test]
 fn tinylidarnet_l_int8_under_qemu_matches_the_host_module_bit_for_bit() {
-    require_qemu();
-    let path = root().join("models/generated/modules/tinylidarnet_l_int8.rs");
-    let text = std::fs::read_to_string(&path).expect("committed module");
-    let weights = std::fs::read(path.with_file_name("tinylidarnet_l_int8.weights.bin")).expect("its weights");
-    let module = codegen::Module { name: "tinylidarnet_l_int8".into(), file: syn::parse_file(&text).expect("Rust"), text, weights };
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emitted-qemu-m0-tinylidarnet_l");
-    emit_module(&module, &root().join("models/tinylidarnet_l.onnx"), &dir);
-    let elf = build_firmware(&dir);
-    let host = LHost::new();
-    assert_eq!(host.info().input_len, 1081);
-    let contract = tinylidar_runtime::model_contract!(tinylidar::models::tinylidarnet_l_int8);
-    let mut firmware = tinylidar_runtime::firmware::Firmware::<LHost, { hil::SENSOR_BEAMS }, 1081>::new(host, contract).expect("host firmware");
-    let recording = recording();
-    let (_qemu, mut link) = start(&elf);
-    let options = HilOptions { time_budget: Some(L_BUDGET), ..HilOptions::default() };
-    let report = hil::run(&mut link, &mut firmware, &recording.scans, &options).expect("the hil run");
-    assert!(report.mismatches.is_empty(), "replies differ from the host: {:#?}", &report.mismatches[..report.mismatches.len().min(3)]);
-    assert!(report.scans >= 20, "only {} scans in {L_BUDGET:?}", report.scans);
-    assert_eq!((report.identical, report.stats.inferences as usize), (report.scans, report.scans), "{:?}", report.stats);
-    println!("L int8: {} scans bit-identical\n{}", report.scans, report.latency_table(Some(0)));
+    qemu::l_int8_matches_the_host_module(&QEMU_M0, L_BUDGET, 20);
 }

@@ -158,7 +158,7 @@ fn committed_default_models_are_current() {
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let fresh = files(&dir);
     assert!(fresh.iter().any(|(name, _)| name == "model.rs"), "model.rs written");
-    for folder in ["targets/host/src/model", "targets/pico/src/model", "targets/qemu-m0/src/model", "examples/no_std/src/model"] {
+    for folder in ["targets/host/src/model", "targets/pico/src/model", "targets/qemu-m0/src/model", "targets/qemu-rv32/src/model", "examples/no_std/src/model"] {
         let committed = files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(folder));
         assert!(committed == fresh, "{folder} is not what the compiler writes for tests/data/models/tiny_cnn.onnx today; regenerate it (see this test's doc)");
     }

@@ -1,19 +1,26 @@
-//! `tinylidar-qemu-bench`: the paper's Pico column on the ARMv6-M instruction stream. Executed
-//! instructions of one inference of a generated module on the Cortex-M0 instruction set, counted
-//! under QEMU (`qemu-system-arm -M mps2-an385 -icount shift=0`), per inference and per MAC, with an
-//! RP2040 time estimate and TFLM + CMSIS-NN beside it. A benchmark, not a test: it prints a table.
+//! `tinylidar-qemu-bench`: the paper's Pico column on the instruction stream, and the same for the
+//! ESP32-C3's. Executed instructions of one inference of a generated module, counted under QEMU
+//! with `-icount shift=0`, per inference and per MAC, with a time estimate for the chip and, for
+//! the Cortex-M0, TFLM + CMSIS-NN beside it. A benchmark, not a test: it prints a table per
+//! architecture.
 //!
 //! ```text
-//! cargo run --bin tinylidar-qemu-bench [-- --module PATH.rs ... --scan N]
+//! cargo run --bin tinylidar-qemu-bench [-- --arch m0|rv32|all --module PATH.rs ... --scan N]
 //! ```
 //!
+//! - `m0` (default): ARMv6-M (thumbv6m-none-eabi, the RP2040's Cortex-M0+), the `qemu-m0`
+//!   template on `qemu-system-arm -M mps2-an385`; SysTick counts, 40 instructions per tick.
+//! - `rv32`: RV32IMC (riscv32imc-unknown-none-elf, the ESP32-C3), the `qemu-rv32` template on
+//!   `qemu-system-riscv32 -M virt`; `minstret` counts, 1 instruction per tick.
+//!
 //! Every module (default: the committed TinyLidarNet L, M, S int8 and L fp32 in
-//! models/generated/modules/; any generated module works) is emitted as a `qemu-m0` crate through
-//! the compiler's `--target` emission, its `bench` binary built (release: opt-level 3, fat LTO) and
-//! run under QEMU. The board times `predict_quantized` (int8: integers only, on the quantized scan)
-//! and `predict` (float in and out) on one recorded scan with SysTick, which the board calibrates
-//! against a loop of exactly two instructions per iteration at two lengths (40 instructions per tick
-//! on this machine). See targets/qemu-m0/src/bin/bench.rs for the board side.
+//! models/generated/modules/; any generated module works) is emitted as the architecture's crate
+//! through the compiler's `--target` emission, its `bench` binary built (release: opt-level 3, fat
+//! LTO) and run under QEMU. The board times `predict_quantized` (int8: integers only, on the
+//! quantized scan) and `predict` (float in and out) on one recorded scan with its counter, which it
+//! calibrates against a loop of exactly two instructions per iteration at two lengths. The boards'
+//! sides are targets/qemu-m0/src/bin/bench.rs and targets/qemu-rv32/src/bin/bench.rs; they speak
+//! the same lines, so everything here but [`Arch`] is shared.
 
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
@@ -23,22 +30,103 @@ use clap::Parser;
 use tinylidar_compile::codegen::Module;
 use tinylidar_compile::emit;
 
-/// Cycles per instruction assumed for the RP2040 estimate: the Cortex-M0+ runs ALU ops and MULS in
-/// 1 cycle, loads, stores and taken branches in 2; the inner loops are about a third loads and
-/// branches. Code and weights are assumed to hit SRAM or the XIP cache (misses cost more).
-const RP2040_CPI: f64 = 1.3;
-const RP2040_HZ: f64 = 133e6;
-/// TFLM with CMSIS-NN kernels (-O3), TinyLidarNet L int8, one inference, counted the same way
-/// (issue 11's table; not rerun here).
-const TFLM_CMSIS_NN_L_INSTRUCTIONS: f64 = 11.79e6;
-/// The paper's measured Pico latency of TinyLidarNet L int8 under TFLM.
-const PAPER_PICO_L_MS: f64 = 196.0;
+/// An architecture: the template that runs the bench, how QEMU runs it, and the chip the time is
+/// estimated for. The per-architecture differences are data here.
+struct Arch {
+    /// The table's heading.
+    title: &'static str,
+    /// The template (`targets/<target>/`) and its Rust target triple.
+    target: &'static str,
+    triple: &'static str,
+    /// The QEMU binary, its Debian package, and its arguments before `-kernel ELF` (the machine,
+    /// `-icount shift=0`, the UART on stdio).
+    qemu: &'static str,
+    qemu_package: &'static str,
+    qemu_args: &'static [&'static str],
+    /// What the board's counter is.
+    counter: &'static str,
+    /// The chip of the time estimate, its clock, and the cycles per instruction assumed (and why).
+    chip: &'static str,
+    chip_hz: f64,
+    cpi: f64,
+    cpi_reason: &'static str,
+    /// Measured rows of other runtimes, shown beside L int8.
+    baselines: &'static [Baseline],
+}
+
+/// Another runtime's instruction count for TinyLidarNet L int8, counted the same way.
+struct Baseline {
+    what: &'static str,
+    instructions: f64,
+    /// What was measured on the chip itself, if anything.
+    measured: &'static str,
+}
+
+const M0: Arch = Arch {
+    title: "ARMv6-M executed instructions per inference, qemu-system-arm -M mps2-an385 -icount shift=0 (thumbv6m-none-eabi, opt-level 3, fat LTO)",
+    target: "qemu-m0",
+    triple: "thumbv6m-none-eabi",
+    qemu: "qemu-system-arm",
+    qemu_package: "qemu-system-arm",
+    qemu_args: &["-M", "mps2-an385", "-icount", "shift=0", "-nographic", "-monitor", "none", "-chardev", "stdio,id=uart0,signal=off", "-serial", "chardev:uart0"],
+    counter: "SysTick tick",
+    chip: "RP2040",
+    chip_hz: 133e6,
+    // The Cortex-M0+ runs ALU ops and MULS in 1 cycle, loads, stores and taken branches in 2; the
+    // inner loops are about a third loads and branches.
+    cpi: 1.3,
+    cpi_reason: "Cortex-M0+: ALU ops and MULS 1 cycle, loads, stores and taken branches 2; the inner loops are about a third loads and branches; \
+                 code and weights assumed to hit SRAM or the XIP cache (misses cost more)",
+    // Issue 11's table (not rerun here); the paper measured 196 ms on a Pico.
+    baselines: &[Baseline { what: "TFLM + CMSIS-NN (-O3), L int8, issue 11", instructions: 11.79e6, measured: "paper, measured on a Pico: 196 ms" }],
+};
+
+const RV32: Arch = Arch {
+    title: "RV32IMC executed instructions per inference, qemu-system-riscv32 -M virt -icount shift=0 (riscv32imc-unknown-none-elf, opt-level 3, fat LTO)",
+    target: "qemu-rv32",
+    triple: "riscv32imc-unknown-none-elf",
+    qemu: "qemu-system-riscv32",
+    qemu_package: "qemu-system-misc",
+    qemu_args: &["-M", "virt", "-bios", "none", "-icount", "shift=0", "-nographic", "-monitor", "none", "-chardev", "stdio,id=uart0,signal=off", "-serial", "chardev:uart0"],
+    counter: "minstret count",
+    chip: "ESP32-C3",
+    chip_hz: 160e6,
+    // An assumption, not a measurement: the C3's core is in-order, single-issue, with a 1-cycle
+    // 32 x 32 multiply; loads that hit SRAM or the flash cache do not stall a dependent ALU op much.
+    cpi: 1.0,
+    cpi_reason: "ESP32-C3: in-order single-issue RV32IMC core, 1-cycle MUL; assumed ~1 cycle per instruction with code and weights in SRAM or the \
+                 flash cache (an assumption, not a measurement: cache misses, taken branches and load-use stalls add cycles)",
+    baselines: &[],
+};
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum ArchChoice {
+    /// ARMv6-M (RP2040's Cortex-M0+) on qemu-system-arm.
+    M0,
+    /// RV32IMC (ESP32-C3) on qemu-system-riscv32.
+    Rv32,
+    /// Both, one table each.
+    All,
+}
+
+impl ArchChoice {
+    fn archs(self) -> &'static [&'static Arch] {
+        match self {
+            ArchChoice::M0 => &[&M0],
+            ArchChoice::Rv32 => &[&RV32],
+            ArchChoice::All => &[&M0, &RV32],
+        }
+    }
+}
 
 const DEFAULT_MODULES: [&str; 4] = ["tinylidarnet_l_int8", "tinylidarnet_m_int8", "tinylidarnet_s_int8", "tinylidarnet_l"];
 
 #[derive(Parser, Debug)]
 #[command(name = "tinylidar-qemu-bench", version)]
 struct Args {
+    /// Which instruction set: the Cortex-M0's, the ESP32-C3's, or both.
+    #[arg(long, value_enum, default_value_t = ArchChoice::M0)]
+    arch: ArchChoice,
     /// A generated module (`<name>.rs` with its `<name>.weights.bin` beside it); repeatable.
     /// Default: TinyLidarNet L, M, S int8 and L fp32 from models/generated/modules/.
     #[arg(long = "module", value_name = "PATH.rs")]
@@ -49,8 +137,9 @@ struct Args {
     /// Which scan of the recording.
     #[arg(long, default_value_t = 0)]
     scan: usize,
-    /// Where the crates are emitted and built (kept between runs, so a rerun builds only the model).
-    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/target/qemu-m0-bench"))]
+    /// Where the crates are emitted and built, one folder per template (kept between runs, so a
+    /// rerun builds only the model).
+    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/target/qemu-bench"))]
     work_dir: PathBuf,
 }
 
@@ -88,17 +177,20 @@ fn run(args: Args) -> Result<(), String> {
         .and_then(|bag| bag.read_scans(None, |_, _| {}))
         .map_err(|e| format!("{}: {e}", args.recording.display()))?;
     let scan = recording.scans.get(args.scan).ok_or_else(|| format!("{} has {} scans", args.recording.display(), recording.scans.len()))?;
-    let mut results = Vec::new();
-    for module in &modules {
-        eprintln!("building and running {} ...", module.display());
-        results.push(measure(root, module, scan, &args.work_dir)?);
+    for arch in args.arch.archs() {
+        let mut results = Vec::new();
+        for module in &modules {
+            eprintln!("{}: building and running {} ...", arch.target, module.display());
+            results.push(measure(arch, root, module, scan, &args.work_dir.join(arch.target))?);
+        }
+        print_table(arch, &results, &modules);
+        println!();
     }
-    print_table(&results, &modules);
     Ok(())
 }
 
 /// Emits, builds and runs the bench for one module.
-fn measure(root: &Path, module_path: &Path, scan: &tinylidar_scans::Scan, work_dir: &Path) -> Result<Measured, String> {
+fn measure(arch: &Arch, root: &Path, module_path: &Path, scan: &tinylidar_scans::Scan, work_dir: &Path) -> Result<Measured, String> {
     let name = module_path.file_stem().and_then(|s| s.to_str()).ok_or_else(|| format!("{}: not a module file name", module_path.display()))?.to_string();
     let text = std::fs::read_to_string(module_path).map_err(|e| format!("{}: {e}", module_path.display()))?;
     let weights_path = module_path.with_file_name(format!("{name}.weights.bin"));
@@ -106,10 +198,10 @@ fn measure(root: &Path, module_path: &Path, scan: &tinylidar_scans::Scan, work_d
     let file = syn::parse_file(&text).map_err(|e| format!("{}: not Rust: {e}", module_path.display()))?;
     let module = Module { name: name.clone(), file, text, weights };
     let dir = work_dir.join(&name);
-    let spec = emit::target::TargetSpec { target: "qemu-m0", source_tree: root, model: module_path };
+    let spec = emit::target::TargetSpec { target: arch.target, source_tree: root, model: module_path };
     emit::target::emit_crate(&spec, &module, &dir).map_err(|e| e.to_string())?;
     // One target folder for all modules: only the model's crate is rebuilt per module. Built from
-    // the crate's folder, where its .cargo/config.toml selects thumbv6m-none-eabi.
+    // the crate's folder, where its .cargo/config.toml selects the target triple.
     let build = |features: &[&str]| {
         Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
             .args(["build", "--release", "--quiet", "--bin", "bench"])
@@ -131,8 +223,8 @@ fn measure(root: &Path, module_path: &Path, scan: &tinylidar_scans::Scan, work_d
     if !output.status.success() {
         return Err(format!("building the bench for {name} failed:\n{}", String::from_utf8_lossy(&output.stderr)));
     }
-    let elf = work_dir.join("build/thumbv6m-none-eabi/release/bench");
-    let lines = run_qemu(&elf, scan)?;
+    let elf = work_dir.join("build").join(arch.triple).join("release/bench");
+    let lines = run_qemu(arch, &elf, scan)?;
     let mut measured = parse(&name, &lines)?;
     measured.panics = panics;
     Ok(measured)
@@ -142,15 +234,15 @@ fn measure(root: &Path, module_path: &Path, scan: &tinylidar_scans::Scan, work_d
 const PANIC_SYMBOL: &str = "tinylidar_panic_is_reachable";
 
 /// Runs the bench ELF under QEMU with UART0 on stdin/stdout, sends the scan, returns the lines.
-fn run_qemu(elf: &Path, scan: &tinylidar_scans::Scan) -> Result<Vec<String>, String> {
-    let mut child = Command::new("qemu-system-arm")
-        .args(["-M", "mps2-an385", "-icount", "shift=0", "-nographic", "-monitor", "none"])
-        .args(["-chardev", "stdio,id=uart0,signal=off", "-serial", "chardev:uart0", "-kernel"])
+fn run_qemu(arch: &Arch, elf: &Path, scan: &tinylidar_scans::Scan) -> Result<Vec<String>, String> {
+    let mut child = Command::new(arch.qemu)
+        .args(arch.qemu_args)
+        .arg("-kernel")
         .arg(elf)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .spawn()
-        .map_err(|e| format!("qemu-system-arm: {e} (Debian/Ubuntu: apt-get install qemu-system-arm)"))?;
+        .map_err(|e| format!("{}: {e} (Debian/Ubuntu: apt-get install {})", arch.qemu, arch.qemu_package))?;
     let beams = u16::try_from(scan.ranges.len()).map_err(|_| "too many beams".to_string())?;
     let mut message = Vec::with_capacity(14 + 4 * scan.ranges.len());
     message.extend_from_slice(&beams.to_le_bytes());
@@ -204,17 +296,15 @@ fn millions(instructions: f64) -> String {
     format!("{:.2} M", instructions / 1e6)
 }
 
-fn rp2040_ms(instructions: f64) -> f64 {
-    instructions * RP2040_CPI / RP2040_HZ * 1e3
-}
-
-fn print_table(results: &[Measured], modules: &[PathBuf]) {
-    println!("ARMv6-M executed instructions per inference, qemu-system-arm -M mps2-an385 -icount shift=0 (thumbv6m-none-eabi, opt-level 3, fat LTO)");
+fn print_table(arch: &Arch, results: &[Measured], modules: &[PathBuf]) {
+    let chip_ms = |instructions: f64| instructions * arch.cpi / arch.chip_hz * 1e3;
+    let mhz = arch.chip_hz / 1e6;
+    println!("{}", arch.title);
     for (result, path) in results.iter().zip(modules) {
-        println!("  {}: {} ({} instructions per SysTick tick, calibrated)", result.name, path.display(), result.instructions_per_tick);
+        println!("  {}: {} ({} instructions per {}, calibrated)", result.name, path.display(), result.instructions_per_tick, arch.counter);
     }
     println!();
-    println!("| module | precision | MACs | predict_quantized | per MAC | predict (float in/out) | per MAC | RP2040 @133 MHz, CPI {RP2040_CPI} |");
+    println!("| module | precision | MACs | predict_quantized | per MAC | predict (float in/out) | per MAC | {} @{mhz} MHz, CPI {} |", arch.chip, arch.cpi);
     println!("|---|---|---|---|---|---|---|---|");
     for r in results {
         let timed = r.predict_quantized.unwrap_or(r.predict);
@@ -233,21 +323,28 @@ fn print_table(results: &[Measured], modules: &[PathBuf]) {
             quantized_per_mac,
             millions(r.predict),
             per_mac(r.predict),
-            rp2040_ms(timed)
+            chip_ms(timed)
         );
         if r.name.starts_with("tinylidarnet_l") && r.predict_quantized.is_some() {
-            println!(
-                "| TFLM + CMSIS-NN (-O3), L int8, issue 11 | int8 | {} | {} | {:.2} | - | - | {:.1} ms (paper, measured on a Pico: {PAPER_PICO_L_MS} ms) |",
-                r.macs,
-                millions(TFLM_CMSIS_NN_L_INSTRUCTIONS),
-                TFLM_CMSIS_NN_L_INSTRUCTIONS / r.macs as f64,
-                rp2040_ms(TFLM_CMSIS_NN_L_INSTRUCTIONS)
-            );
+            for baseline in arch.baselines {
+                println!(
+                    "| {} | int8 | {} | {} | {:.2} | - | - | {:.1} ms ({}) |",
+                    baseline.what,
+                    r.macs,
+                    millions(baseline.instructions),
+                    baseline.instructions / r.macs as f64,
+                    chip_ms(baseline.instructions),
+                    baseline.measured
+                );
+            }
         }
     }
     println!();
     if results.iter().any(|r| r.panics) {
         println!("(panic path reachable!): the release build of that module does not link with the panic-freedom proof; measured with --features reachable-panics.");
     }
-    println!("RP2040 column: instructions x {RP2040_CPI} cycles / 133 MHz, of predict_quantized for int8 and predict for fp32 (fp32 on the M0+ is soft-float).");
+    println!(
+        "{} column: instructions x {} cycles / {mhz} MHz, of predict_quantized for int8 and predict for fp32 (fp32 is soft-float on this core). CPI: {}.",
+        arch.chip, arch.cpi, arch.cpi_reason
+    );
 }
