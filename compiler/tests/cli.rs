@@ -161,6 +161,7 @@ fn committed_default_models_are_current() {
         "targets/host/src/model",
         "targets/pico/src/model",
         "targets/qemu-m0/src/model",
+        "targets/qemu-rv32/src/model",
         "targets/esp32c3/src/model",
         "targets/esp32s3/src/model",
         "examples/no_std/src/model",
