@@ -19,6 +19,14 @@ use tinylidar_runtime::{firmware_model, model_contract};
 /// The scans come from a Hokuyo UST-10LX (or a recording of one): 1081 beams.
 const SENSOR_BEAMS: usize = HOKUYO_UST10LX.beams;
 
+/// Cycles the main loop waits after a pass that found no received byte: 2 us at QEMU's one
+/// instruction per virtual nanosecond, far below a byte's time on the wire (87 us at 115200 baud).
+/// Why wait at all: under QEMU every UART or timer register read is slow in real time (it ends a
+/// translation block), so a loop that does nothing but poll advances the virtual clock at a few
+/// million instructions per second (measured: 6 M/s), and the fail-safe's 200 ms took ~40 s of
+/// real time in tests/qemu_rv32.rs. Polling less often lets idle time run at the emulator's speed.
+const IDLE_POLL_CYCLES: u32 = 2_000;
+
 // The generated module behind the core's `Model` trait.
 firmware_model!(Net = model);
 
@@ -36,10 +44,13 @@ fn main() -> ! {
     };
     loop {
         // The UART's error type is Infallible.
-        let Ok(_) = firmware.poll(&mut uart, &mut clock);
+        let Ok(received) = firmware.poll(&mut uart, &mut clock);
         let command = firmware.actuator_command(clock.now_us());
         // Where a board sets its servo and ESC pulses; kept so the call is not optimised away.
         core::hint::black_box(command);
+        if received == 0 {
+            riscv::asm::delay(IDLE_POLL_CYCLES);
+        }
     }
 }
 
