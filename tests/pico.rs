@@ -204,11 +204,18 @@ fn size_crate_dir() -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join("pico-size")
 }
 
-/// Copies the crate `dir` into `stage` (the path dependencies that leave the crate, `"../../..."`,
-/// made absolute), rewriting only the files whose contents differ and removing the ones `dir` lacks.
+/// Copies the crate `dir` into `stage` ([`stage_files`]).
 fn staged(dir: &Path, stage: &Path) -> PathBuf {
+    stage_files(files(dir), stage);
+    stage.to_path_buf()
+}
+
+/// Writes `wanted` (relative path -> bytes) into `stage`, the manifest's path dependencies that
+/// leave the crate (`"../../..."`) made absolute; rewrites only the files whose contents differ
+/// (unchanged ones keep their mtime, so cargo rebuilds only what changed) and removes the rest.
+fn stage_files(wanted: Vec<(String, Vec<u8>)>, stage: &Path) {
     let root_prefix = format!("\"{}/", root().canonicalize().expect("source tree").display());
-    let wanted: Vec<(String, Vec<u8>)> = files(dir)
+    let wanted: Vec<(String, Vec<u8>)> = wanted
         .into_iter()
         .map(|(name, bytes)| {
             if name == "Cargo.toml" {
@@ -232,7 +239,6 @@ fn staged(dir: &Path, stage: &Path) -> PathBuf {
             std::fs::write(&path, bytes).expect("write");
         }
     }
-    stage.to_path_buf()
 }
 
 /// The stack reserve memory.x asserts at link time (`STACK_RESERVE = <n>K;`), bytes.
@@ -244,33 +250,14 @@ fn stack_reserve() -> u64 {
     kib * 1024
 }
 
-/// A copy of the template in `dir` with `module` (and its weights file, under its own name) as
-/// its model, the runtime dependency pointing at this source tree.
+/// The template staged in `dir` ([`staged`]) with `module` (and its weights file, under its own
+/// name) as its model.
 fn template_with_module(dir: &Path, module: &Path) {
-    let template = root().join("targets/pico");
-    let _ = std::fs::remove_dir_all(dir.join("src"));
-    for (name, bytes) in files(&template) {
-        if name.starts_with("src/model/") {
-            continue;
-        }
-        let path = dir.join(&name);
-        std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
-        let bytes = if name == "Cargo.toml" {
-            let runtime = root().join("runtime").canonicalize().expect("runtime");
-            String::from_utf8(bytes).expect("UTF-8").replace("\"../../runtime\"", &format!("{:?}", runtime.display().to_string())).into_bytes()
-        } else {
-            bytes
-        };
-        // Unchanged files keep their mtime, so cargo only rebuilds the model.
-        if std::fs::read(&path).ok().as_ref() != Some(&bytes) {
-            std::fs::write(&path, bytes).expect("write");
-        }
-    }
-    let model_dir = dir.join("src/model");
-    std::fs::create_dir_all(&model_dir).expect("mkdir");
-    std::fs::copy(module, model_dir.join("model.rs")).expect("module");
+    let mut wanted: Vec<(String, Vec<u8>)> = files(&root().join("targets/pico")).into_iter().filter(|(name, _)| !name.starts_with("src/model/")).collect();
     let weights = module.with_extension("weights.bin");
-    std::fs::copy(&weights, model_dir.join(weights.file_name().expect("name"))).expect("weights");
+    wanted.push(("src/model/model.rs".into(), std::fs::read(module).expect("module")));
+    wanted.push((format!("src/model/{}", weights.file_name().expect("name").to_string_lossy()), std::fs::read(&weights).expect("weights")));
+    stage_files(wanted, dir);
 }
 
 #[test]
