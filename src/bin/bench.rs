@@ -1,15 +1,23 @@
 //! `tinylidar-bench`: host latency of one inference, measured side by side in one run on the same
-//! recorded scans: tract (fp32, the ONNX file), our generated fp32 module, our generated int8
-//! module, and LiteRT int8 (the TFLite converter's model, default resolver, one thread, timed by
-//! `models/litert_bench.py` in the same run). Prints latency per model and the ratios.
+//! recorded scans: tract (fp32, the ONNX file), our generated fp32 and int8 modules built for
+//! baseline x86-64 and for the host CPU, and LiteRT int8 (the TFLite converter's model, default
+//! resolver, XNNPACK, one thread, timed by `models/litert_bench.py` in the same run). Prints the CPU,
+//! latency per model and the ratios.
 //!
 //! ```text
-//! cargo run --release --bin tinylidar-bench [-- --rounds 5 --no-litert]
+//! cargo run --release --bin tinylidar-bench [-- --rounds 5 --no-litert --no-native]
 //! ```
 //!
 //! Each engine is timed over all 400 recorded scans, `--rounds` times, interleaved engine by
 //! engine; the best round is reported (the least disturbed by other work on a shared machine).
-//! Everything runs on one thread; no `target-cpu=native` is needed or used.
+//! Everything runs on one thread.
+//!
+//! Two builds of the same generated modules: this binary is built without `target-cpu` (baseline
+//! x86-64: SSE2 only), so its "base" columns are what a portable build gets. The "cpu" columns come
+//! from `bench/native` (a small crate that links the same committed modules), which this bench
+//! builds with `RUSTFLAGS="-C target-cpu=native"` in its own target dir (`target/bench-native`; the
+//! first run compiles it, about a minute) and runs on the same scans, written to files there. One
+//! workspace build has one set of flags, hence the second crate rather than a second profile.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -34,6 +42,60 @@ struct Args {
     /// Python with ai-edge-litert for the LiteRT timing (default: $TINYLIDAR_PYTHON or /opt/tlvenv/bin/python).
     #[arg(long)]
     python: Option<PathBuf>,
+    /// Skip the host-CPU build of the modules (no second cargo build).
+    #[arg(long)]
+    no_native: bool,
+}
+
+/// The CPU this runs on and whether it has the vector extensions the kernels can use (Linux
+/// `/proc/cpuinfo`; elsewhere just the architecture).
+fn cpu_description() -> String {
+    let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let field = |key: &str| info.lines().find(|l| l.starts_with(key)).and_then(|l| l.split_once(':')).map(|(_, v)| v.trim().to_string());
+    let model = field("model name").unwrap_or_else(|| std::env::consts::ARCH.to_string());
+    let flags = field("flags").unwrap_or_default();
+    let flags: Vec<&str> = flags.split_whitespace().collect();
+    let has: Vec<&str> = ["avx2", "fma", "avx512f", "avx512bw", "avx512vl", "avx512_vnni", "avx_vnni"].into_iter().filter(|f| flags.contains(f)).collect();
+    let vnni = if has.iter().any(|f| f.contains("vnni")) { "" } else { ", no VNNI" };
+    format!("{model} ({}{vnni})", if has.is_empty() { "no AVX".to_string() } else { has.join(" ") })
+}
+
+/// int8 and fp32 microseconds per model from `bench/native` built for this CPU.
+fn native(models: &[(&str, Vec<Vec<f32>>)], rounds: usize) -> Result<std::collections::HashMap<String, (f64, f64)>, String> {
+    let target_dir = root().join("target/bench-native");
+    let scans_dir = target_dir.join("scans");
+    std::fs::create_dir_all(&scans_dir).map_err(|e| format!("{}: {e}", scans_dir.display()))?;
+    for (name, scans) in models {
+        let bytes: Vec<u8> = scans.iter().flatten().flat_map(|v| v.to_le_bytes()).collect();
+        let file = scans_dir.join(format!("{name}.f32"));
+        std::fs::write(&file, bytes).map_err(|e| format!("{}: {e}", file.display()))?;
+    }
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let output = Command::new(cargo)
+        .args(["run", "--quiet", "--release", "--manifest-path"])
+        .arg(root().join("bench/native/Cargo.toml"))
+        .arg("--target-dir")
+        .arg(&target_dir)
+        .arg("--")
+        .arg(&scans_dir)
+        .arg(rounds.to_string())
+        .env("RUSTFLAGS", "-C target-cpu=native")
+        .env_remove("CARGO_ENCODED_RUSTFLAGS")
+        .output()
+        .map_err(|e| format!("cargo: {e} (pass --no-native)"))?;
+    if !output.status.success() {
+        return Err(format!("bench/native failed: {}", String::from_utf8_lossy(&output.stderr).trim()));
+    }
+    let text = String::from_utf8_lossy(&output.stdout);
+    text.lines()
+        .map(|line| match line.split_whitespace().collect::<Vec<_>>().as_slice() {
+            [name, int8, fp32] => match (int8.parse(), fp32.parse()) {
+                (Ok(int8), Ok(fp32)) => Ok((name.to_string(), (int8, fp32))),
+                _ => Err(format!("bench/native: unreadable line {line:?}")),
+            },
+            _ => Err(format!("bench/native: unreadable line {line:?}")),
+        })
+        .collect()
 }
 
 fn root() -> PathBuf {
@@ -76,28 +138,41 @@ fn run(args: Args) -> Result<(), String> {
         eprintln!("timing LiteRT int8 with {} models/litert_bench.py ...", python.display());
         Some(litert(&python)?)
     };
+    let mut inputs = Vec::new();
+    for name in PAPER_MODELS {
+        let fp32 = CompiledModel::named(name).ok_or(format!("{name} is not compiled into this binary"))?;
+        let graph = import_path(fp32.onnx.as_ref()).map_err(|e| e.to_string())?;
+        inputs.push((name, model_inputs(&recording, &graph.metadata).map_err(|e| e.to_string())?));
+    }
+    let native = if args.no_native {
+        None
+    } else {
+        eprintln!("building and timing bench/native with -C target-cpu=native ...");
+        Some(native(&inputs, args.rounds)?)
+    };
+    println!("CPU: {}", cpu_description());
     println!(
-        "one inference, microseconds (best of {} passes over {} recorded scans, one thread)",
+        "one inference, microseconds (best of {} passes over {} recorded scans, one thread); base = this binary (x86-64 baseline), cpu = bench/native (-C target-cpu=native)",
         args.rounds,
         recording.scans.len()
     );
     println!(
-        "{:<16} {:>10} {:>10} {:>10} {:>10} {:>14} {:>14} {:>14}",
-        "model", "tract f32", "ours f32", "ours int8", "LiteRT i8", "tract/int8", "LiteRT/int8", "tract/ours f32"
+        "{:<15} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>11} {:>12} {:>13}",
+        "model", "tract f32", "f32 base", "f32 cpu", "i8 base", "i8 cpu", "LiteRT i8", "tract/f32b", "tract/i8b", "LiteRT/i8cpu", "LiteRT/i8base"
     );
     for name in PAPER_MODELS {
         let fp32 = CompiledModel::named(name).ok_or(format!("{name} is not compiled into this binary"))?;
         let int8 = CompiledInt8Model::named(name).ok_or(format!("{name} int8 is not compiled into this binary"))?;
         let graph = import_path(fp32.onnx.as_ref()).map_err(|e| e.to_string())?;
-        let scans = model_inputs(&recording, &graph.metadata).map_err(|e| e.to_string())?;
+        let scans = &inputs.iter().find(|(n, _)| *n == name).ok_or("invariant: every model's inputs were made")?.1;
         let tract = TractReference::load(fp32.onnx.as_ref(), &graph.source.input_shape).map_err(|e| e.to_string())?;
         let n = scans.len();
         // Warm up every engine once (page in weights, let tract settle its plan).
         for (i, scan) in scans.iter().enumerate().take(20) {
             tract.run(i, scan).map_err(|e| e.to_string())?;
         }
-        (fp32.time)(&scans, 1);
-        (int8.time)(&scans, 1);
+        (fp32.time)(scans, 1);
+        (int8.time)(scans, 1);
         let mut tract_us = f64::INFINITY;
         let mut ours_us = f64::INFINITY;
         let mut int8_us = f64::INFINITY;
@@ -109,22 +184,26 @@ fn run(args: Args) -> Result<(), String> {
                 }
                 start.elapsed()
             }));
-            ours_us = ours_us.min(per_inference((fp32.time)(&scans, 1), n));
-            int8_us = int8_us.min(per_inference((int8.time)(&scans, 1), n));
+            ours_us = ours_us.min(per_inference((fp32.time)(scans, 1), n));
+            int8_us = int8_us.min(per_inference((int8.time)(scans, 1), n));
         }
         let lite = litert.as_ref().and_then(|v| v["models"][name]["int8"]["invoke_us"]["median"].as_f64());
+        let host = native.as_ref().and_then(|n| n.get(name)).copied();
         let fmt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
-        let ratio = |a: Option<f64>, b: f64| a.map_or("-".to_string(), |a| format!("{:.2}x", a / b));
+        let ratio = |a: Option<f64>, b: Option<f64>| a.zip(b).map_or("-".to_string(), |(a, b)| format!("{:.2}x", a / b));
         println!(
-            "{:<16} {:>10.1} {:>10.1} {:>10.1} {:>10} {:>14} {:>14} {:>14}",
+            "{:<15} {:>9.1} {:>9.1} {:>9} {:>9.1} {:>9} {:>9} {:>11} {:>11} {:>12} {:>13}",
             name,
             tract_us,
             ours_us,
+            fmt(host.map(|h| h.1)),
             int8_us,
+            fmt(host.map(|h| h.0)),
             fmt(lite),
-            ratio(Some(tract_us), int8_us),
-            ratio(lite, int8_us),
-            ratio(Some(tract_us), ours_us)
+            ratio(Some(tract_us), Some(ours_us)),
+            ratio(Some(tract_us), Some(int8_us)),
+            ratio(lite, host.map(|h| h.0)),
+            ratio(lite, Some(int8_us))
         );
     }
     println!("ratios > 1 mean ours is faster; LiteRT = models/litert_bench.py invoke_us median (int8 already in the input tensor: no Python or quantization cost), ours = f32 in, quantize, run, dequantize");

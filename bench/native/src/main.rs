@@ -1,0 +1,60 @@
+//! `tinylidar-native-bench SCANS_DIR ROUNDS`: for every `SCANS_DIR/<model>.f32` (the model inputs of
+//! the recorded scans, little-endian f32, one scan after another, written by `tinylidar-bench`),
+//! the best-of-`ROUNDS` microseconds per inference of the generated int8 and fp32 `predict`, one
+//! line per model: `<model> <int8 us> <fp32 us>`. Built for the host CPU by `tinylidar-bench`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use tinylidar_models::{CompiledInt8Model, CompiledModel};
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [dir, rounds] = args.as_slice() else {
+        eprintln!("usage: tinylidar-native-bench SCANS_DIR ROUNDS");
+        return ExitCode::FAILURE;
+    };
+    let Ok(rounds) = rounds.parse::<usize>() else {
+        eprintln!("tinylidar-native-bench: ROUNDS must be a number, not {rounds:?}");
+        return ExitCode::FAILURE;
+    };
+    let mut entries: Vec<PathBuf> = match std::fs::read_dir(dir) {
+        Ok(entries) => entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|e| e == "f32")).collect(),
+        Err(e) => {
+            eprintln!("tinylidar-native-bench: {dir}: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    entries.sort();
+    for path in entries {
+        let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default().to_string();
+        let (Some(int8), Some(fp32)) = (CompiledInt8Model::named(&name), CompiledModel::named(&name)) else {
+            eprintln!("tinylidar-native-bench: {name} is not a bundled model");
+            return ExitCode::FAILURE;
+        };
+        let bytes = match std::fs::read(&path) {
+            Ok(bytes) => bytes,
+            Err(e) => {
+                eprintln!("tinylidar-native-bench: {}: {e}", path.display());
+                return ExitCode::FAILURE;
+            }
+        };
+        let values: Vec<f32> = bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect();
+        if int8.input_len == 0 || values.len() % int8.input_len != 0 {
+            eprintln!("tinylidar-native-bench: {} holds no whole scans of {} values", path.display(), int8.input_len);
+            return ExitCode::FAILURE;
+        }
+        let scans: Vec<Vec<f32>> = values.chunks_exact(int8.input_len).map(<[f32]>::to_vec).collect();
+        // Warm up (page in the weights), then interleave the two modules round by round.
+        (int8.time)(&scans, 1);
+        (fp32.time)(&scans, 1);
+        let per = |d: std::time::Duration| d.as_secs_f64() * 1e6 / scans.len() as f64;
+        let (mut int8_us, mut fp32_us) = (f64::INFINITY, f64::INFINITY);
+        for _ in 0..rounds.max(1) {
+            int8_us = int8_us.min(per((int8.time)(&scans, 1)));
+            fp32_us = fp32_us.min(per((fp32.time)(&scans, 1)));
+        }
+        println!("{name} {int8_us} {fp32_us}");
+    }
+    ExitCode::SUCCESS
+}
