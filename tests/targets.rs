@@ -39,6 +39,9 @@ fn cargo(args: &[&str], manifest: &Path) -> std::process::Output {
         .arg("--offline")
         .arg("--manifest-path")
         .arg(manifest)
+        // From the crate's folder, as its README says: cargo reads the crate's `.cargo/config.toml`
+        // (the host template's `target-cpu=native`) only from there.
+        .current_dir(manifest.parent().expect("a manifest has a folder"))
         .env("CARGO_TARGET_DIR", build_dir(manifest))
         .env_remove("RUSTFLAGS")
         .output()
