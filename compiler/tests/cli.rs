@@ -142,7 +142,7 @@ fn target_host_writes_a_complete_crate_and_refuses_a_foreign_folder() {
     let unknown = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "--target", "pico9", "--out"]).arg(dir.join("x")).output().expect("runs");
     assert_eq!(unknown.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&unknown.stderr);
-    assert!(stderr.contains("unknown target `pico9`") && stderr.contains("available: host"), "{stderr}");
+    assert!(stderr.contains("unknown target `pico9`") && stderr.contains("available: ") && stderr.contains("host, pico"), "{stderr}");
 }
 
 /// The template and example crates carry a committed copy of `tiny_cnn.onnx` compiled to int8 so
