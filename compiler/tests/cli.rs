@@ -142,7 +142,7 @@ fn target_host_writes_a_complete_crate_and_refuses_a_foreign_folder() {
     let unknown = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "--target", "pico9", "--out"]).arg(dir.join("x")).output().expect("runs");
     assert_eq!(unknown.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&unknown.stderr);
-    assert!(stderr.contains("unknown target `pico9`") && stderr.contains("available: ") && stderr.contains("host, pico"), "{stderr}");
+    assert!(stderr.contains("unknown target `pico9`") && stderr.contains("available: ") && stderr.contains("host, jetson-ros, pico"), "{stderr}");
 }
 
 /// The template and example crates carry a committed copy of `tiny_cnn.onnx` compiled to int8 so
@@ -164,6 +164,7 @@ fn committed_default_models_are_current() {
         "targets/qemu-rv32/src/model",
         "targets/esp32c3/src/model",
         "targets/esp32s3/src/model",
+        "targets/jetson-ros/src/model",
         "examples/no_std/src/model",
     ] {
         let committed = files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(folder));

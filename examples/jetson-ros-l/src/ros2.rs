@@ -1,0 +1,110 @@
+//! The ROS 2 transport: ros2-client over RustDDS, interoperable with rclcpp/rclpy nodes on the
+//! standard DDS wire (`rt/<topic>`, `<package>::msg::dds_::<Name>_` types), Humble and later.
+
+use std::sync::atomic::AtomicBool;
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use mio::{Events, Poll, PollOpt, Ready, Token};
+use ros2_client::{Context, MessageTypeName, Name, NodeName, NodeOptions, Publisher, Subscription};
+use rustdds::policy::{Durability, History, Reliability};
+use rustdds::{QosPolicies, QosPolicyBuilder};
+
+use crate::driver::Driver;
+use crate::msgs::{type_name, AckermannDriveStamped, LaserScan};
+use crate::node::{self, Arrival, DriveSink};
+use crate::params::Params;
+
+/// ROS 2's sensor-data profile (`rmw_qos_profile_sensor_data`): a late scan is worthless, so no
+/// retransmissions; keep the last five.
+fn sensor_data_qos() -> QosPolicies {
+    QosPolicyBuilder::new()
+        .reliability(Reliability::BestEffort)
+        .history(History::KeepLast { depth: 5 })
+        .durability(Durability::Volatile)
+        .build()
+}
+
+/// ROS 2's default profile for the commands: reliable, keep the last ten.
+fn command_qos() -> QosPolicies {
+    QosPolicyBuilder::new()
+        .reliability(Reliability::Reliable { max_blocking_time: rustdds::Duration::from_millis(100) })
+        .history(History::KeepLast { depth: 10 })
+        .durability(Durability::Volatile)
+        .build()
+}
+
+/// How often the receiving thread looks up from its subscription to see whether the node is gone.
+const RECEIVE_WAKEUP: Duration = Duration::from_millis(100);
+
+/// A topic name as ros2-client wants it: `/scan` or `scan` -> namespace `/`, base `scan`;
+/// `/car/scan` -> `/car`, `scan`.
+fn topic_name(full: &str) -> Result<Name, String> {
+    let absolute = if full.starts_with('/') { full.to_string() } else { format!("/{full}") };
+    Name::parse(&absolute).map_err(|e| format!("topic name `{full}`: {e:?}"))
+}
+
+/// Runs the node until the process is stopped.
+pub fn run(params: &Params, driver: Driver) -> Result<(), Box<dyn std::error::Error>> {
+    let context = Context::new().map_err(|e| format!("starting DDS: {e:?}"))?;
+    let mut ros_node = context
+        .new_node(NodeName::new(&params.namespace, &params.node_name).map_err(|e| format!("node name: {e:?}"))?, NodeOptions::new())
+        .map_err(|e| format!("creating the node: {e:?}"))?;
+    let (scan_package, scan_type) = type_name::LASER_SCAN;
+    let scan_topic = ros_node
+        .create_topic(&topic_name(&params.scan_topic)?, MessageTypeName::new(scan_package, scan_type), &sensor_data_qos())
+        .map_err(|e| format!("topic {}: {e:?}", params.scan_topic))?;
+    let (drive_package, drive_type) = type_name::ACKERMANN_DRIVE_STAMPED;
+    let drive_topic = ros_node
+        .create_topic(&topic_name(&params.drive_topic)?, MessageTypeName::new(drive_package, drive_type), &command_qos())
+        .map_err(|e| format!("topic {}: {e:?}", params.drive_topic))?;
+    let subscription = ros_node.create_subscription::<LaserScan>(&scan_topic, None).map_err(|e| format!("subscribing to {}: {e:?}", params.scan_topic))?;
+    let publisher = ros_node.create_publisher::<AckermannDriveStamped>(&drive_topic, None).map_err(|e| format!("publishing on {}: {e:?}", params.drive_topic))?;
+
+    let (arrivals, scans) = mpsc::channel();
+    let receiver = std::thread::Builder::new().name("ros2-scans".into()).spawn(move || receive(&subscription, &arrivals))?;
+    let stop = AtomicBool::new(false);
+    let total = node::run(driver, params, &scans, &mut Ros2Sink(publisher), &stop);
+    drop(scans);
+    receiver.join().map_err(|_| "the scan receiving thread panicked")??;
+    eprintln!("tinylidar-ros: stopped: {} commands, {} dropped, {} rejected", total.counters.commanded, total.counters.dropped, total.counters.rejected);
+    Ok(())
+}
+
+/// Takes every scan as it arrives and hands it to the node loop; ends when the loop is gone (its
+/// receiver dropped) or on an error, which closes the channel and so stops the loop too.
+fn receive(subscription: &Subscription<LaserScan>, arrivals: &mpsc::Sender<Arrival>) -> Result<(), String> {
+    let poll = Poll::new().map_err(|e| format!("mio: {e}"))?;
+    poll.register(subscription, Token(0), Ready::readable(), PollOpt::edge()).map_err(|e| format!("mio: {e}"))?;
+    let mut events = Events::with_capacity(4);
+    let mut last_error_log: Option<Instant> = None;
+    loop {
+        poll.poll(&mut events, Some(RECEIVE_WAKEUP)).map_err(|e| format!("mio: {e}"))?;
+        // Edge-triggered: take everything there is.
+        loop {
+            match subscription.take() {
+                Ok(Some((scan, _info))) => {
+                    if arrivals.send(Arrival { scan, received: Instant::now() }).is_err() {
+                        return Ok(());
+                    }
+                }
+                Ok(None) => break,
+                // A message that does not decode as a LaserScan: say so (at most once a second), go on.
+                Err(error) => {
+                    if last_error_log.is_none_or(|at| at.elapsed() >= Duration::from_secs(1)) {
+                        eprintln!("tinylidar-ros: a message on the scan topic was dropped: {error}");
+                        last_error_log = Some(Instant::now());
+                    }
+                }
+            }
+        }
+    }
+}
+
+struct Ros2Sink(Publisher<AckermannDriveStamped>);
+
+impl DriveSink for Ros2Sink {
+    fn publish(&mut self, drive: &AckermannDriveStamped) -> Result<(), String> {
+        self.0.publish(drive.clone()).map_err(|e| format!("{e:?}"))
+    }
+}
