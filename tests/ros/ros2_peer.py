@@ -34,7 +34,8 @@ OUT.jsonl: one line per received command, in arrival order:
      "steering_angle_velocity": <u32>, "acceleration": <u32>, "jerk": <u32>,
      "after_last_scan_s": <seconds since the last scan was written, negative before>}
 
-and the last line is a summary: {"summary": {...}} (scans sent, worst send lateness, ...).
+and the last line is a summary: {"summary": {...}} (scans sent, worst send lateness, stalls:
+writes so late that the schedule moved, ...).
 Exit status 0 when every answered scan got its command, 1 on a timeout, 2 on a setup error.
 """
 
@@ -61,6 +62,10 @@ HANDSHAKE_SEC = 1
 HANDSHAKE_PERIOD_S = 0.1
 # How long discovery may take before the peer gives up.
 DISCOVERY_TIMEOUT_S = 20.0
+# A write later than this many periods (the machine was busy) moves the schedule instead of
+# catching up with a burst: a burst is a sensor the node cannot keep up with, which is not what a
+# rate test measures. The node's queue (4 scans by default) absorbs the catch-up below it.
+CATCH_UP_PERIODS = 2
 # The receiving thread looks at its stop flag this often.
 RECEIVE_WAKEUP_MS = 50
 
@@ -247,16 +252,20 @@ def main():
         return 2
     discovered = time.monotonic()
 
-    # Paced on an absolute schedule, so one late write does not shift the rest.
+    # Paced on an absolute schedule, so small delays do not add up; see CATCH_UP_PERIODS.
     period = 1.0 / args.rate
     t0 = time.monotonic() + period
-    worst_late = 0.0
+    worst_late, stalls = 0.0, 0
     for k, (scan, _) in enumerate(scans):
         due = t0 + k * period
         now = time.monotonic()
         if now < due:
             time.sleep(due - now)
-        worst_late = max(worst_late, time.monotonic() - due)
+        late = time.monotonic() - due
+        worst_late = max(worst_late, late)
+        if late > CATCH_UP_PERIODS * period:
+            stalls += 1
+            t0 += late
         writer.write(scan)
     last_scan = time.monotonic()
 
@@ -282,7 +291,7 @@ def main():
         out.write(json.dumps({"summary": {
             "scans_sent": len(scans), "rate_hz": args.rate, "handshake_scans": attempt,
             "discovery_s": discovered - started, "send_s": last_scan - t0,
-            "worst_send_late_s": worst_late, "commands_received": len(received), "missing": len(missing),
+            "worst_send_late_s": worst_late, "send_stalls": stalls, "commands_received": len(received), "missing": len(missing),
         }}) + "\n")
     if missing:
         print(f"ros2_peer: {len(missing)} of {len(answered)} scans got no command within {args.timeout} s",
