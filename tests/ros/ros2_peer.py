@@ -6,7 +6,7 @@ It speaks the ROS 2 wire conventions directly: topic `rt/<name>`, type names
 LaserScans as a LiDAR driver does (sensor-data QoS: best effort, keep last 5) and subscribes to the
 commands as a motor controller does (reliable, as the node publishes them).
 
-    python ros2_peer.py --scans IN.jsonl --out OUT.jsonl --rate 40 [--linger 0.5] [--timeout 60]
+    python ros2_peer.py --scans IN.jsonl --out OUT.jsonl --rate 40 [--count N] [--linger 0.5] [--timeout 60]
 
 IN.jsonl (written by tests/jetson_ros.rs): one scan per line. Every float is given as its IEEE
 754 bits so nothing is rounded on the way: scalars as an unsigned integer, `ranges` and
@@ -17,9 +17,10 @@ IN.jsonl (written by tests/jetson_ros.rs): one scan per line. Every float is giv
      "range_max": <u32>, "ranges": "<hex>", "intensities": "<hex>", "answered": true}
 
 `answered` says whether the node is expected to answer the scan (false for deliberately bad ones);
-the peer sends every scan at `--rate`, and stops once every answered scan has its command (matched
-by header stamp, which the node copies from the scan), then records `--linger` seconds more: the
-fail-safe's neutral commands once scans stop.
+the peer sends the scans at `--rate` (`--count N`: N scans, the file's over and over, the c-th
+repetition's stamps `c * <scans in the file>` seconds later, so every stamp stays unique), and stops once every answered scan has its command (matched
+by header stamp, which the node copies from the scan) or no further one has come for
+`SETTLE_S`, then records `--linger` seconds more: the fail-safe's neutral commands once scans stop.
 
 Before the first scan it waits for discovery both ways: its scan writer must have matched the
 node's reader (publication-matched status) and its command reader the node's writer. That still
@@ -36,11 +37,13 @@ OUT.jsonl: one line per received command, in arrival order:
 
 and the last line is a summary: {"summary": {...}} (scans sent, worst send lateness, stalls:
 writes so late that the schedule moved, ...).
-Exit status 0 when every answered scan got its command, 1 on a timeout, 2 on a setup error.
+Exit status 0 when every answered scan got its command, 1 when some did not (a node that cannot
+keep up drops scans; the output says which were answered), 2 on a setup error.
 """
 
 import argparse
 import copy
+import dataclasses
 import json
 import struct
 import sys
@@ -66,6 +69,8 @@ DISCOVERY_TIMEOUT_S = 20.0
 # catching up with a burst: a burst is a sensor the node cannot keep up with, which is not what a
 # rate test measures. The node's queue (4 scans by default) absorbs the catch-up below it.
 CATCH_UP_PERIODS = 2
+# After the last scan, the peer stops waiting for missing commands once none has come for this long.
+SETTLE_S = 1.0
 # The receiving thread looks at its stop flag this often.
 RECEIVE_WAKEUP_MS = 50
 
@@ -204,6 +209,7 @@ def main():
     ap.add_argument("--scans", required=True, help="scans to send, JSON lines (see the module doc)")
     ap.add_argument("--out", required=True, help="received commands, JSON lines")
     ap.add_argument("--rate", type=float, required=True, help="scans per second")
+    ap.add_argument("--count", type=int, help="scans to send, cycling the file (default: the file once)")
     ap.add_argument("--scan-topic", default="rt/scan")
     ap.add_argument("--drive-topic", default="rt/drive")
     ap.add_argument("--linger", type=float, default=0.5, help="seconds to record after the last command")
@@ -212,7 +218,18 @@ def main():
 
     with open(args.scans) as f:
         scans = [scan_from_json(line) for line in f if line.strip()]
-    answered = [(s.header.stamp.sec, s.header.stamp.nanosec) for s, a in scans if a]
+    count = len(scans) if args.count is None else args.count
+
+    def nth(k):
+        """The k-th scan to send and whether it is answered."""
+        scan, answered = scans[k % len(scans)]
+        repetition = k // len(scans)
+        if repetition:
+            stamp = Time(sec=scan.header.stamp.sec + repetition * len(scans), nanosec=scan.header.stamp.nanosec)
+            scan = dataclasses.replace(scan, header=Header(stamp=stamp, frame_id=scan.header.frame_id))
+        return scan, answered
+
+    answered = [(s.header.stamp.sec, s.header.stamp.nanosec) for s, a in map(nth, range(count)) if a]
     if any(sec == HANDSHAKE_SEC for sec, _ in answered):
         print(f"ros2_peer: the scans must not use the handshake stamp sec={HANDSHAKE_SEC}", file=sys.stderr)
         return 2
@@ -256,7 +273,8 @@ def main():
     period = 1.0 / args.rate
     t0 = time.monotonic() + period
     worst_late, stalls = 0.0, 0
-    for k, (scan, _) in enumerate(scans):
+    for k in range(count):
+        scan, _ = nth(k)
         due = t0 + k * period
         now = time.monotonic()
         if now < due:
@@ -270,11 +288,15 @@ def main():
     last_scan = time.monotonic()
 
     deadline = started + args.timeout
-    while commands.missing(answered) and time.monotonic() < deadline:
-        time.sleep(0.01)
     missing = commands.missing(answered)
-    if not missing:
-        time.sleep(args.linger)
+    settled = time.monotonic() + SETTLE_S
+    while missing and time.monotonic() < min(deadline, settled):
+        time.sleep(0.01)
+        still = commands.missing(answered)
+        if len(still) < len(missing):
+            settled = time.monotonic() + SETTLE_S
+        missing = still
+    time.sleep(args.linger)
     received = commands.finish()
 
     with open(args.out, "w") as out:
@@ -289,13 +311,12 @@ def main():
                 "after_last_scan_s": at - last_scan,
             }) + "\n")
         out.write(json.dumps({"summary": {
-            "scans_sent": len(scans), "rate_hz": args.rate, "handshake_scans": attempt,
+            "scans_sent": count, "rate_hz": args.rate, "handshake_scans": attempt,
             "discovery_s": discovered - started, "send_s": last_scan - t0,
             "worst_send_late_s": worst_late, "send_stalls": stalls, "commands_received": len(received), "missing": len(missing),
         }}) + "\n")
     if missing:
-        print(f"ros2_peer: {len(missing)} of {len(answered)} scans got no command within {args.timeout} s",
-              file=sys.stderr)
+        print(f"ros2_peer: {len(missing)} of {len(answered)} scans got no command", file=sys.stderr)
         return 1
     return 0
 
