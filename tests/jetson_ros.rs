@@ -14,10 +14,13 @@
 //!   with the module's maps, as tests/targets.rs computes it. Then the scans stop: the node's
 //!   fail-safe publishes neutral commands, none earlier than the scan timeout.
 //! - 400 Hz: 10,000 scans (the recording, cycled). The same checks; no scan may be lost or
-//!   dropped by the node's queue (its status lines count drops), since it keeps up.
+//!   dropped by the node's queue (its status lines count drops) while the peer keeps its rate
+//!   (on a machine too busy for that, drops must match the node's count and are reported:
+//!   [`check_drops`]).
 //! - Bad scans between good ones (no beams, half the beams, NaN / inf / zero ranges, absurd angle
-//!   fields): each is answered exactly when the host reference accepts it, with its result, the
-//!   others are counted as rejected in the node's status lines; the node neither panics nor stops.
+//!   fields): each is answered exactly when the host reference accepts it (after the node's REP 117
+//!   rule, [`beyond_range_max_is_range_max`]), with its result; the others are counted as rejected
+//!   in the node's status lines; the node neither panics nor stops.
 //!
 //! Node and peer run in one private network namespace (`unshare -rn`, see [`NAMESPACE_SCRIPT`]),
 //! so nothing leaves the machine and no other DDS participant interferes. The node is the example's
