@@ -1,0 +1,101 @@
+//! What a ROS interop test of `targets/jetson-ros` needs besides its peer: the node built as a
+//! user builds it, the recorded scans, and the commands the node must answer them with.
+//!
+//! Written for tests/jetson_ros1.rs; nothing in it is ROS 1 specific, so the ROS 2 test can take
+//! it as it is (`#[path = "ros/node.rs"] mod node;`).
+
+#![allow(dead_code)] // each test uses its part
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use tinylidar::models::tiny_cnn_int8;
+use tinylidar_compile::{check, import};
+use tinylidar_runtime::{CommandConfig, CommandMapper, LinearMap};
+
+pub const RECORDING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/data/recorded_scans.mcap");
+
+pub fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A node crate and the workspace's own build of the model it carries.
+pub struct Subject {
+    /// The crate, relative to the repository root.
+    pub crate_dir: &'static str,
+    /// The ONNX model its generated module was compiled from (for the compiler's preprocessing).
+    pub onnx: &'static str,
+    /// The workspace's build of the same generated module: raw outputs for one model input.
+    pub predict: fn(&[f32]) -> [f32; 2],
+    /// The module's output maps (steering, speed).
+    pub maps: (LinearMap, LinearMap),
+}
+
+/// The template as committed: its default model is tests/data/models/tiny_cnn.onnx in int8.
+pub fn template() -> Subject {
+    Subject {
+        crate_dir: "targets/jetson-ros",
+        onnx: "tests/data/models/tiny_cnn.onnx",
+        predict: |input| tiny_cnn_int8::predict(input.try_into().expect("INPUT_LEN"), &mut Box::new(tiny_cnn_int8::Scratch::new())),
+        maps: (
+            LinearMap::new(tiny_cnn_int8::STEERING_OFFSET_RAD, tiny_cnn_int8::STEERING_SCALE_RAD),
+            LinearMap::new(tiny_cnn_int8::SPEED_OFFSET_MPS, tiny_cnn_int8::SPEED_SCALE_MPS),
+        ),
+    }
+}
+
+pub fn recording() -> tinylidar_scans::Recording {
+    tinylidar_scans::open(RECORDING).and_then(|bag| bag.read_scans(None, |_, _| {})).expect("bundled recording")
+}
+
+/// Builds `subject`'s crate in release with `cargo_args` (features) into `target_dir`, offline
+/// (.ci/run fetches its dependencies), from the crate's folder as a user would; returns the binary.
+pub fn build(subject: &Subject, cargo_args: &[&str], target_dir: &Path) -> PathBuf {
+    let dir = root().join(subject.crate_dir);
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let out = Command::new(cargo)
+        .args(["build", "--release", "--quiet", "--offline"])
+        .args(cargo_args)
+        .current_dir(&dir)
+        .env("CARGO_TARGET_DIR", target_dir)
+        .env_remove("RUSTFLAGS")
+        .output()
+        .expect("cargo runs");
+    assert!(
+        out.status.success(),
+        "building {} {cargo_args:?} failed (offline: has .ci/run fetched its dependencies?):\n{}",
+        dir.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    target_dir.join("release/tinylidar-ros")
+}
+
+/// The command the node must publish for a scan, with the scan's stamp (which it echoes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Expected {
+    pub stamp_sec: i64,
+    pub stamp_nanosec: u32,
+    pub steering_rad: f32,
+    pub speed_mps: f32,
+}
+
+/// The host int8 result: every scan of `recording` preprocessed as the compiler preprocesses them
+/// for the model, the workspace's build of the module, and the runtime's command mapping with the
+/// module's maps and the default limits (the node's defaults).
+pub fn expected(subject: &Subject, recording: &tinylidar_scans::Recording) -> Vec<Expected> {
+    let graph = import::import_path(&root().join(subject.onnx)).expect("the model imports");
+    let inputs = check::model_inputs(recording, &graph.metadata).expect("the recorded scans preprocess");
+    let mut mapper = CommandMapper::new(CommandConfig::new(subject.maps.0, subject.maps.1)).expect("valid maps");
+    recording
+        .scans
+        .iter()
+        .zip(&inputs)
+        .map(|(scan, input)| {
+            // Scans arrive well within the watchdog's timeout; time plays no part in the command.
+            mapper.feed_scan(0);
+            let [steering, speed] = (subject.predict)(input);
+            let command = mapper.command(steering, speed, 0).command;
+            Expected { stamp_sec: scan.stamp.sec, stamp_nanosec: scan.stamp.nanosec, steering_rad: command.steering_rad, speed_mps: command.speed_mps }
+        })
+        .collect()
+}
