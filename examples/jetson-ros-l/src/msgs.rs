@@ -67,6 +67,8 @@ pub struct AckermannDriveStamped {
 }
 
 /// ROS type names, as `package`, `name` (ROS 2 adds `msg/`; DDS `package::msg::dds_::Name_`).
+/// ROS 1 names its types in `concat!` literals (src/ros1.rs), so a ROS 1-only build leaves these unused.
+#[cfg_attr(not(feature = "ros2"), allow(dead_code))]
 pub mod type_name {
     pub const LASER_SCAN: (&str, &str) = ("sensor_msgs", "LaserScan");
     pub const ACKERMANN_DRIVE_STAMPED: (&str, &str) = ("ackermann_msgs", "AckermannDriveStamped");
