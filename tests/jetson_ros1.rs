@@ -22,9 +22,10 @@ use std::process::Command;
 
 use node::Subject;
 
-/// The crate under test: switch to the bundled L model's example crate with one line.
+/// The crate under test: the bundled L model's example crate (`node::template()` for the
+/// template with its small default model).
 fn subject() -> Subject {
-    node::template()
+    node::l_example()
 }
 
 /// Debian's interpreter: rospy and the message classes are in its dist-packages, not a venv's.

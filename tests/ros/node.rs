@@ -9,7 +9,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use tinylidar::models::tiny_cnn_int8;
+use tinylidar::models::{tiny_cnn_int8, tinylidarnet_l_int8 as l_int8};
 use tinylidar_compile::{check, import};
 use tinylidar_runtime::{CommandConfig, CommandMapper, LinearMap};
 
@@ -40,6 +40,19 @@ pub fn template() -> Subject {
         maps: (
             LinearMap::new(tiny_cnn_int8::STEERING_OFFSET_RAD, tiny_cnn_int8::STEERING_SCALE_RAD),
             LinearMap::new(tiny_cnn_int8::SPEED_OFFSET_MPS, tiny_cnn_int8::SPEED_SCALE_MPS),
+        ),
+    }
+}
+
+/// examples/jetson-ros-l: what `--target jetson-ros` writes for TinyLidarNet L (its int8 module).
+pub fn l_example() -> Subject {
+    Subject {
+        crate_dir: "examples/jetson-ros-l",
+        onnx: "models/tinylidarnet_l.onnx",
+        predict: |input| l_int8::predict(input.try_into().expect("INPUT_LEN"), &mut Box::new(l_int8::Scratch::new())),
+        maps: (
+            LinearMap::new(l_int8::STEERING_OFFSET_RAD, l_int8::STEERING_SCALE_RAD),
+            LinearMap::new(l_int8::SPEED_OFFSET_MPS, l_int8::SPEED_SCALE_MPS),
         ),
     }
 }
