@@ -89,10 +89,10 @@ macro_rules! header_definition {
     };
 }
 
-// The md5sums are ROS's (genmsg's `compute_md5` over the definitions, comments dropped), the same
-// as the upstream sensor_msgs and ackermann_msgs packages: rospy refuses a connection whose md5sum
-// differs, so the interop test (tests/jetson_ros1.rs) checks them against Debian's sensor_msgs
-// and a genpy class generated from the upstream ackermann_msgs .msg files.
+// The md5sums are ROS's: genmsg's `compute_md5` gives them both for the upstream .msg files and
+// for these comment-free definitions. rospy refuses a connection whose md5sum differs, so the
+// interop test (tests/jetson_ros1.rs) checks them against Debian's sensor_msgs and a genpy class
+// generated from the upstream ackermann_msgs .msg files (tests/ros/msg/).
 impl RosMessageType for LaserScan {
     const ROS_TYPE_NAME: &'static str = "sensor_msgs/LaserScan";
     const MD5SUM: &'static str = "90c7ef2dc6895d81024acba2ac42f369";
