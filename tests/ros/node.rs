@@ -80,6 +80,8 @@ pub fn build(subject: &Subject, cargo_args: &[&str], target_dir: &Path) -> PathB
         dir.display(),
         String::from_utf8_lossy(&out.stderr)
     );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("warning"), "{} {cargo_args:?} builds without warnings:\n{stderr}", dir.display());
     target_dir.join("release/tinylidar-ros")
 }
 
