@@ -18,7 +18,7 @@
 //!   (on a machine too busy for that, drops must match the node's count and are reported:
 //!   [`check_drops`]).
 //! - Bad scans between good ones (no beams, half the beams, NaN / inf / zero ranges, absurd angle
-//!   fields): each is answered exactly when the host reference accepts it (after the node's REP 117
+//!   fields): each is answered exactly when the host reference accepts it (after the node's range_max
 //!   rule, [`beyond_range_max_is_range_max`]), with its result; the others are counted as rejected
 //!   in the node's status lines; the node neither panics nor stops.
 //!
@@ -166,14 +166,13 @@ fn host_command(scan: &Scan) -> Option<(u32, u32)> {
     Some((command.steering_rad.to_bits(), command.speed_mps.to_bits()))
 }
 
-/// REP 117: a range above the scan's `range_max` (+inf included) is "no return within range",
-/// and the node reads it as `range_max` (its documented rule, targets/jetson-ros/src/driver.rs).
-/// The host preprocessing alone would call +inf invalid and interpolate it; this step comes first
-/// so the reference reads the message as the node's contract says. On the recorded scans it
-/// changes nothing (they matched without it); on the bad scans with +inf it does.
+/// The node's one step before the shared preprocessing (its documented rule,
+/// targets/jetson-ros/src/driver.rs): a finite range above the scan's own `range_max` reads as
+/// `range_max`. Non-finite ranges are left to the preprocessing, which calls them invalid and
+/// interpolates, as every other target does. On the recorded scans this changes nothing.
 fn beyond_range_max_is_range_max(scan: &mut Scan) {
     let range_max = scan.range_max;
-    scan.ranges.iter_mut().filter(|r| **r > range_max).for_each(|r| *r = range_max);
+    scan.ranges.iter_mut().filter(|r| r.is_finite() && **r > range_max).for_each(|r| *r = range_max);
 }
 
 /// The host result for every recorded scan, in order.

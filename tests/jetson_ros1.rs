@@ -14,8 +14,9 @@
 //! says what is missing. The node is built in release, `--no-default-features --features ros1`
 //! (ROS 1 only: no DDS stack to compile), in its own target folder, kept between runs.
 
-#[path = "ros/node.rs"]
-mod node;
+mod ros;
+
+use ros::node;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -140,7 +141,9 @@ fn ros1_node_answers_every_recorded_scan_from_rospy_with_the_host_int8_command()
 
     let subject = subject();
     let work = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("jetson-ros1");
-    let binary = node::build(&subject, &["--no-default-features", "--features", "ros1"], &work.join("target"));
+    // The one host build of the example (both transports) that tests/jetson.rs and
+    // tests/jetson_ros.rs use too.
+    let binary = ros::jetson::build_example(None);
 
     let recording = node::recording();
     let expected = node::expected(&subject, &recording);
@@ -162,8 +165,8 @@ fn ros1_node_answers_every_recorded_scan_from_rospy_with_the_host_int8_command()
         .env("LOGS", &run)
         .env("PYTHON", PYTHON)
         .env("NODE", &binary)
-        .env("PEER", node::root().join("tests/ros/ros1_peer.py"))
-        .env("MSG_DIR", node::root().join("tests/ros/msg"))
+        .env("PEER", ros::jetson::root().join("tests/ros/ros1_peer.py"))
+        .env("MSG_DIR", ros::jetson::root().join("tests/ros/msg"))
         .env("SCANS", &scans)
         .env("OUT", &out)
         .env("RATE", SCAN_RATE_HZ.to_string())

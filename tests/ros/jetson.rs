@@ -13,8 +13,11 @@ use tinylidar_runtime::{CommandConfig, CommandMapper, LinearMap};
 /// The cross target for a Jetson: static, so it runs on JetPack 5's glibc 2.31 as on newer ones.
 pub const AARCH64: &str = "aarch64-unknown-linux-musl";
 
-/// Cargo features every test builds the node with, so all of them share one build.
-pub const FEATURES: &[&str] = &[];
+/// The host build has both transports (ROS 2 by default, ROS 1 by feature), so the ROS 2 and ROS 1
+/// tests and the replay share one build. The aarch64 build is the default (ROS 2) node: ROS 1's
+/// client links the system OpenSSL, which a cross build does not have (build ROS 1 natively on
+/// the Jetson; targets/jetson-ros/README.md).
+const HOST_FEATURES: &[&str] = &["--features", "ros1"];
 
 /// Serialises the builds of this test binary: they share a target folder.
 static BUILD: Mutex<()> = Mutex::new(());
@@ -38,10 +41,11 @@ pub fn build_example(target: Option<&str>) -> PathBuf {
     let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut command = Command::new(cargo);
-    command.args(["build", "--release", "--offline", "--quiet"]).args(FEATURES);
-    if let Some(target) = target {
-        command.args(["--target", target]);
-    }
+    command.args(["build", "--release", "--offline", "--quiet"]);
+    match target {
+        Some(target) => command.args(["--target", target]),
+        None => command.args(HOST_FEATURES),
+    };
     // From the crate's folder, as its README says: its .cargo/config.toml (the aarch64 linker)
     // applies only there.
     let output = command.current_dir(example_dir()).env("CARGO_TARGET_DIR", build_dir()).env_remove("RUSTFLAGS").output().expect("cargo runs");

@@ -1,23 +1,11 @@
-//! What a ROS interop test of `targets/jetson-ros` needs besides its peer: the node built as a
-//! user builds it, the recorded scans, and the commands the node must answer them with.
-//!
-//! Written for tests/jetson_ros1.rs; nothing in it is ROS 1 specific, so the ROS 2 test can take
-//! it as it is (`#[path = "ros/node.rs"] mod node;`).
-
-#![allow(dead_code)] // each test uses its part
-
-use std::path::{Path, PathBuf};
-use std::process::Command;
+//! The recorded scans and the commands the node must answer them with, stamps included (for the
+//! ROS 1 interop test; the build is in [`super::jetson`]).
 
 use tinylidar::models::{tiny_cnn_int8, tinylidarnet_l_int8 as l_int8};
 use tinylidar_compile::{check, import};
 use tinylidar_runtime::{CommandConfig, CommandMapper, LinearMap};
 
 pub const RECORDING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/data/recorded_scans.mcap");
-
-pub fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
 
 /// A node crate and the workspace's own build of the model it carries.
 pub struct Subject {
@@ -61,30 +49,6 @@ pub fn recording() -> tinylidar_scans::Recording {
     tinylidar_scans::open(RECORDING).and_then(|bag| bag.read_scans(None, |_, _| {})).expect("bundled recording")
 }
 
-/// Builds `subject`'s crate in release with `cargo_args` (features) into `target_dir`, offline
-/// (.ci/run fetches its dependencies), from the crate's folder as a user would; returns the binary.
-pub fn build(subject: &Subject, cargo_args: &[&str], target_dir: &Path) -> PathBuf {
-    let dir = root().join(subject.crate_dir);
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let out = Command::new(cargo)
-        .args(["build", "--release", "--quiet", "--offline"])
-        .args(cargo_args)
-        .current_dir(&dir)
-        .env("CARGO_TARGET_DIR", target_dir)
-        .env_remove("RUSTFLAGS")
-        .output()
-        .expect("cargo runs");
-    assert!(
-        out.status.success(),
-        "building {} {cargo_args:?} failed (offline: has .ci/run fetched its dependencies?):\n{}",
-        dir.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!stderr.contains("warning"), "{} {cargo_args:?} builds without warnings:\n{stderr}", dir.display());
-    target_dir.join("release/tinylidar-ros")
-}
-
 /// The command the node must publish for a scan, with the scan's stamp (which it echoes).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Expected {
@@ -98,7 +62,7 @@ pub struct Expected {
 /// for the model, the workspace's build of the module, and the runtime's command mapping with the
 /// module's maps and the default limits (the node's defaults).
 pub fn expected(subject: &Subject, recording: &tinylidar_scans::Recording) -> Vec<Expected> {
-    let graph = import::import_path(&root().join(subject.onnx)).expect("the model imports");
+    let graph = import::import_path(&super::jetson::root().join(subject.onnx)).expect("the model imports");
     let inputs = check::model_inputs(recording, &graph.metadata).expect("the recorded scans preprocess");
     let mut mapper = CommandMapper::new(CommandConfig::new(subject.maps.0, subject.maps.1)).expect("valid maps");
     recording
