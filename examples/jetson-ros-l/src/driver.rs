@@ -70,9 +70,10 @@ impl Driver {
     /// Runs one scan that arrived at `now_us` (the node's monotonic clock, microseconds).
     ///
     /// The scan's own layout (`angle_min`, `angle_increment`, number of ranges) is resampled onto
-    /// the model's, so an 811- or 1080-beam sensor drives a 1081-input model. Ranges at or below
-    /// `range_min` (and NaN, inf) are interpolated from their neighbours; ranges beyond the scan's
-    /// `range_max` count as `range_max`; everything is clipped at the model's range.
+    /// the model's, so an 811- or 1080-beam sensor drives a 1081-input model. Finite ranges beyond
+    /// the scan's `range_max` count as `range_max` (the sensor saw nothing nearer); ranges at or
+    /// below `range_min`, NaN and +-inf are invalid and interpolated from their neighbours, as on
+    /// every target (the runtime's rule); everything is clipped at the model's range.
     pub fn decide(&mut self, scan: &LaserScan, now_us: u64) -> Result<Decision, Rejection> {
         self.preprocess(scan)?;
         self.mapper.feed_scan(now_us);
@@ -97,7 +98,7 @@ impl Driver {
             return Err(Rejection::RangeMax { range_min: scan.range_min, range_max: scan.range_max });
         }
         self.ranges.clear();
-        self.ranges.extend(scan.ranges.iter().map(|&r| if r > scan.range_max { scan.range_max } else { r }));
+        self.ranges.extend(scan.ranges.iter().map(|&r| if r.is_finite() && r > scan.range_max { scan.range_max } else { r }));
         // A negative range_min would let negative ranges through as valid.
         interpolate_invalid(&mut self.ranges, scan.range_min.max(0.0)).map_err(Rejection::Scan)?;
         clip(&mut self.ranges, model::SCAN_RANGE_MAX_M).map_err(Rejection::Scan)?;

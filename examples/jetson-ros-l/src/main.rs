@@ -20,6 +20,8 @@
 mod model;
 
 mod driver;
+#[cfg(feature = "ros2")]
+mod latency;
 mod msgs;
 mod node;
 mod params;
@@ -46,9 +48,35 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Mode {
-    /// Run as a ROS 2 node (DDS; ROS_DOMAIN_ID picks the domain).
+    /// Run as a ROS 2 node (DDS).
     #[cfg(feature = "ros2")]
-    Ros2(NodeArgs),
+    Ros2 {
+        #[command(flatten)]
+        node: NodeArgs,
+        /// The DDS domain, as ROS 2's ROS_DOMAIN_ID.
+        #[arg(long, env = "ROS_DOMAIN_ID", default_value_t = 0)]
+        domain_id: u16,
+    },
+    /// Measure the node's end-to-end latency here: a DDS peer in this process publishes the
+    /// recording's scans (cycled) at a fixed rate and times every command that comes back.
+    #[cfg(feature = "ros2")]
+    Latency {
+        recording: PathBuf,
+        /// The LaserScan topic, if the recording has several.
+        #[arg(long)]
+        topic: Option<String>,
+        /// How many scans to send.
+        #[arg(long, default_value_t = 10_000)]
+        scans: usize,
+        /// Scans per second.
+        #[arg(long, default_value_t = 400.0)]
+        rate_hz: f64,
+        /// A DDS domain no other node uses (ROS 2 allows 0-232).
+        #[arg(long, default_value_t = 77)]
+        domain_id: u16,
+        #[command(flatten)]
+        node: NodeArgs,
+    },
     /// Run as a ROS 1 node (ROS_MASTER_URI or --master-uri picks the master).
     #[cfg(feature = "ros1")]
     Ros1 {
@@ -111,10 +139,18 @@ fn main() -> ExitCode {
 fn run(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
     match cli.command {
         #[cfg(feature = "ros2")]
-        Mode::Ros2(args) => {
-            let params = args.params()?;
+        Mode::Ros2 { node, domain_id } => {
+            let params = node.params()?;
             announce(&params);
-            ros2::run(&params, Driver::new(params.commands)?)
+            // Runs until the process is stopped (Ctrl-C, or the launch system's SIGTERM).
+            let never = std::sync::atomic::AtomicBool::new(false);
+            ros2::run(&params, Driver::new(params.commands)?, domain_id, &never).map(drop)
+        }
+        #[cfg(feature = "ros2")]
+        Mode::Latency { recording, topic, scans, rate_hz, domain_id, node } => {
+            let params = node.params()?;
+            let recorded: Vec<msgs::LaserScan> = read_recording(&recording, topic)?.scans.iter().map(msgs::LaserScan::from).collect();
+            latency::run(&params, Driver::new(params.commands)?, &recorded, &latency::Run { scans, rate_hz, domain_id })
         }
         #[cfg(feature = "ros1")]
         Mode::Ros1 { node, master_uri } => {
@@ -158,14 +194,18 @@ fn announce(params: &Params) {
     );
 }
 
-/// Every scan of a recording through [`Driver`], one line each on stdout.
-fn replay(path: &std::path::Path, topic: Option<String>, params: &Params) -> Result<(), Box<dyn std::error::Error>> {
-    use std::io::Write as _;
+fn read_recording(path: &std::path::Path, topic: Option<String>) -> Result<tinylidar_scans::Recording, tinylidar_scans::ScanReadError> {
     let mut options = tinylidar_scans::ReadOptions::default();
     if let Some(topic) = topic {
         options = options.with_topic(topic);
     }
-    let recording = tinylidar_scans::read(path, &options)?;
+    tinylidar_scans::read(path, &options)
+}
+
+/// Every scan of a recording through [`Driver`], one line each on stdout.
+fn replay(path: &std::path::Path, topic: Option<String>, params: &Params) -> Result<(), Box<dyn std::error::Error>> {
+    use std::io::Write as _;
+    let recording = read_recording(path, topic)?;
     let mut driver = Driver::new(params.commands)?;
     let stamp_us = |scan: &tinylidar_scans::Scan| i128::from(scan.stamp.sec) * 1_000_000 + i128::from(scan.stamp.nanosec / 1_000);
     let first_us = recording.scans.first().map_or(0, stamp_us);
@@ -174,21 +214,7 @@ fn replay(path: &std::path::Path, topic: Option<String>, params: &Params) -> Res
     writeln!(out, "# scan time_s steering_rad speed_mps")?;
     for (index, recorded) in recording.scans.iter().enumerate() {
         let now_us = u64::try_from(stamp_us(recorded) - first_us).unwrap_or(0);
-        let scan = msgs::LaserScan {
-            header: msgs::Header {
-                stamp: msgs::Time { sec: i32::try_from(recorded.stamp.sec).unwrap_or(i32::MAX), nanosec: recorded.stamp.nanosec },
-                frame_id: recorded.frame_id.clone(),
-            },
-            angle_min: recorded.angle_min,
-            angle_max: recorded.angle_max,
-            angle_increment: recorded.angle_increment,
-            time_increment: recorded.time_increment,
-            scan_time: recorded.scan_time,
-            range_min: recorded.range_min,
-            range_max: recorded.range_max,
-            ranges: recorded.ranges.clone(),
-            intensities: recorded.intensities.clone(),
-        };
+        let scan = msgs::LaserScan::from(recorded);
         let time_s = recorded.stamp.as_secs_f64();
         match driver.decide(&scan, now_us) {
             Ok(decision) => {

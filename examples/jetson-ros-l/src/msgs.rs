@@ -73,3 +73,24 @@ pub mod type_name {
     pub const LASER_SCAN: (&str, &str) = ("sensor_msgs", "LaserScan");
     pub const ACKERMANN_DRIVE_STAMPED: (&str, &str) = ("ackermann_msgs", "AckermannDriveStamped");
 }
+
+impl From<&tinylidar_scans::Scan> for LaserScan {
+    /// A recorded scan as the message it was (stamps beyond 2038 saturate).
+    fn from(recorded: &tinylidar_scans::Scan) -> LaserScan {
+        LaserScan {
+            header: Header {
+                stamp: Time { sec: i32::try_from(recorded.stamp.sec).unwrap_or(i32::MAX), nanosec: recorded.stamp.nanosec },
+                frame_id: recorded.frame_id.clone(),
+            },
+            angle_min: recorded.angle_min,
+            angle_max: recorded.angle_max,
+            angle_increment: recorded.angle_increment,
+            time_increment: recorded.time_increment,
+            scan_time: recorded.scan_time,
+            range_min: recorded.range_min,
+            range_max: recorded.range_max,
+            ranges: recorded.ranges.clone(),
+            intensities: recorded.intensities.clone(),
+        }
+    }
+}

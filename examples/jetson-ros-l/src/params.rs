@@ -248,6 +248,14 @@ mod tests {
     }
 
     #[test]
+    fn the_shipped_params_yaml_holds_the_defaults() {
+        let shipped = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/params.yaml"));
+        let from_file = Overrides::from_file(shipped, DEFAULT_NODE_NAME).unwrap();
+        assert_eq!(from_file.clone().resolve().unwrap(), Overrides::default().resolve().unwrap());
+        assert!(from_file.scan_topic.is_some() && from_file.queue_depth.is_some(), "the file sets the values, not just the defaults");
+    }
+
+    #[test]
     fn bad_values_are_refused_with_their_name() {
         let e = Overrides { speed_min_mps: Some(5.0), speed_max_mps: Some(1.0), ..Overrides::default() }.resolve().unwrap_err();
         assert!(e.to_string().contains("speed"), "{e}");

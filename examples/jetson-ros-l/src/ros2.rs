@@ -1,12 +1,12 @@
 //! The ROS 2 transport: ros2-client over RustDDS, interoperable with rclcpp/rclpy nodes on the
 //! standard DDS wire (`rt/<topic>`, `<package>::msg::dds_::<Name>_` types), Humble and later.
 
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use mio::{Events, Poll, PollOpt, Ready, Token};
-use ros2_client::{Context, MessageTypeName, Name, NodeName, NodeOptions, Publisher, Subscription};
+use ros2_client::{Context, ContextOptions, MessageTypeName, Name, NodeName, NodeOptions, Publisher, Subscription};
 use rustdds::policy::{Durability, History, Reliability};
 use rustdds::{QosPolicies, QosPolicyBuilder};
 
@@ -14,10 +14,11 @@ use crate::driver::Driver;
 use crate::msgs::{type_name, AckermannDriveStamped, LaserScan};
 use crate::node::{self, Arrival, DriveSink};
 use crate::params::Params;
+use crate::stats::Window;
 
 /// ROS 2's sensor-data profile (`rmw_qos_profile_sensor_data`): a late scan is worthless, so no
 /// retransmissions; keep the last five.
-fn sensor_data_qos() -> QosPolicies {
+pub fn sensor_data_qos() -> QosPolicies {
     QosPolicyBuilder::new()
         .reliability(Reliability::BestEffort)
         .history(History::KeepLast { depth: 5 })
@@ -26,7 +27,7 @@ fn sensor_data_qos() -> QosPolicies {
 }
 
 /// ROS 2's default profile for the commands: reliable, keep the last ten.
-fn command_qos() -> QosPolicies {
+pub fn command_qos() -> QosPolicies {
     QosPolicyBuilder::new()
         .reliability(Reliability::Reliable { max_blocking_time: rustdds::Duration::from_millis(100) })
         .history(History::KeepLast { depth: 10 })
@@ -39,14 +40,14 @@ const RECEIVE_WAKEUP: Duration = Duration::from_millis(100);
 
 /// A topic name as ros2-client wants it: `/scan` or `scan` -> namespace `/`, base `scan`;
 /// `/car/scan` -> `/car`, `scan`.
-fn topic_name(full: &str) -> Result<Name, String> {
+pub fn topic_name(full: &str) -> Result<Name, String> {
     let absolute = if full.starts_with('/') { full.to_string() } else { format!("/{full}") };
     Name::parse(&absolute).map_err(|e| format!("topic name `{full}`: {e:?}"))
 }
 
-/// Runs the node until the process is stopped.
-pub fn run(params: &Params, driver: Driver) -> Result<(), Box<dyn std::error::Error>> {
-    let context = Context::new().map_err(|e| format!("starting DDS: {e:?}"))?;
+/// Runs the node on DDS domain `domain_id` until `stop` is set; returns the run's counts.
+pub fn run(params: &Params, driver: Driver, domain_id: u16, stop: &AtomicBool) -> Result<Window, Box<dyn std::error::Error>> {
+    let context = Context::with_options(ContextOptions::new().domain_id(domain_id)).map_err(|e| format!("starting DDS: {e:?}"))?;
     let mut ros_node = context
         .new_node(NodeName::new(&params.namespace, &params.node_name).map_err(|e| format!("node name: {e:?}"))?, NodeOptions::new())
         .map_err(|e| format!("creating the node: {e:?}"))?;
@@ -62,43 +63,57 @@ pub fn run(params: &Params, driver: Driver) -> Result<(), Box<dyn std::error::Er
     let publisher = ros_node.create_publisher::<AckermannDriveStamped>(&drive_topic, None).map_err(|e| format!("publishing on {}: {e:?}", params.drive_topic))?;
 
     let (arrivals, scans) = mpsc::channel();
-    let receiver = std::thread::Builder::new().name("ros2-scans".into()).spawn(move || receive(&subscription, &arrivals))?;
-    let stop = AtomicBool::new(false);
-    let total = node::run(driver, params, &scans, &mut Ros2Sink(publisher), &stop);
-    drop(scans);
-    receiver.join().map_err(|_| "the scan receiving thread panicked")??;
+    let total = std::thread::scope(|scope| {
+        let receiver = std::thread::Builder::new().name("ros2-scans".into()).spawn_scoped(scope, || receive(&subscription, &arrivals, stop))?;
+        let total = node::run(driver, params, &scans, &mut Ros2Sink(publisher), stop);
+        // The receiving thread sees `stop` at its next wakeup.
+        stop.store(true, Ordering::Relaxed);
+        receiver.join().map_err(|_| "the scan receiving thread panicked")??;
+        Ok::<_, Box<dyn std::error::Error>>(total)
+    })?;
     eprintln!("tinylidar-ros: stopped: {} commands, {} dropped, {} rejected", total.counters.commanded, total.counters.dropped, total.counters.rejected);
-    Ok(())
+    Ok(total)
 }
 
-/// Takes every scan as it arrives and hands it to the node loop; ends when the loop is gone (its
-/// receiver dropped) or on an error, which closes the channel and so stops the loop too.
-fn receive(subscription: &Subscription<LaserScan>, arrivals: &mpsc::Sender<Arrival>) -> Result<(), String> {
+/// Takes every scan as it arrives and hands it to the node loop, until `stop`.
+fn receive(subscription: &Subscription<LaserScan>, arrivals: &mpsc::Sender<Arrival>, stop: &AtomicBool) -> Result<(), String> {
+    take_each(subscription, "scan", &|| !stop.load(Ordering::Relaxed), |scan| arrivals.send(Arrival { scan, received: Instant::now() }).is_ok())
+}
+
+/// Calls `handle` with every message of `subscription` as it arrives, until `handle` returns
+/// false or `keep_going` does (asked at least every [`RECEIVE_WAKEUP`]). Sleeps in the OS between messages (no spinning: the DDS threads need the cores).
+/// Messages that do not decode are reported (at most once a second) and skipped.
+pub fn take_each<M: 'static + serde::de::DeserializeOwned>(
+    subscription: &Subscription<M>,
+    what: &str,
+    keep_going: &dyn Fn() -> bool,
+    mut handle: impl FnMut(M) -> bool,
+) -> Result<(), String> {
     let poll = Poll::new().map_err(|e| format!("mio: {e}"))?;
     poll.register(subscription, Token(0), Ready::readable(), PollOpt::edge()).map_err(|e| format!("mio: {e}"))?;
     let mut events = Events::with_capacity(4);
     let mut last_error_log: Option<Instant> = None;
-    loop {
+    while keep_going() {
         poll.poll(&mut events, Some(RECEIVE_WAKEUP)).map_err(|e| format!("mio: {e}"))?;
         // Edge-triggered: take everything there is.
         loop {
             match subscription.take() {
-                Ok(Some((scan, _info))) => {
-                    if arrivals.send(Arrival { scan, received: Instant::now() }).is_err() {
+                Ok(Some((message, _info))) => {
+                    if !handle(message) {
                         return Ok(());
                     }
                 }
                 Ok(None) => break,
-                // A message that does not decode as a LaserScan: say so (at most once a second), go on.
                 Err(error) => {
                     if last_error_log.is_none_or(|at| at.elapsed() >= Duration::from_secs(1)) {
-                        eprintln!("tinylidar-ros: a message on the scan topic was dropped: {error}");
+                        eprintln!("tinylidar-ros: a message on the {what} topic was dropped: {error}");
                         last_error_log = Some(Instant::now());
                     }
                 }
             }
         }
     }
+    Ok(())
 }
 
 struct Ros2Sink(Publisher<AckermannDriveStamped>);
