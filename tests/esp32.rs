@@ -12,7 +12,9 @@
 //! - `examples/esp32c3-l/` and `examples/esp32s3-l/` are the crates `tinylidar-compile
 //!   models/tinylidarnet_l.onnx --target esp32c3|esp32s3 --out DIR` writes today from the
 //!   repository's root (int8, calibrated on the bundled recorded scans as the CLI does without
-//!   `--scans`), up to the source tree's absolute path, which the committed copies spell `../..`;
+//!   `--scans`), up to the source tree's absolute path, which the committed copies spell `../..`.
+//!   The L module is `examples/pico-l`'s, which tests/pico.rs holds against a fresh compile; here
+//!   it goes through the real emitter for each chip, without a second calibration;
 //!   the C3 one builds, and its sizes are printed. Refresh both with `TINYLIDAR_BLESS=1 cargo test
 //!   --test esp32`.
 //! - Both templates are emitted for every bundled model (`models/*.onnx`, fp32): the crates hold
@@ -24,10 +26,13 @@
 //! they build a binary at the same path, so they are serialised by [`BUILD`]. Needs the `riscv32imc-unknown-none-elf` target and the
 //! template's dependencies fetched (`.ci/run` does both).
 
+mod emitted;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Mutex;
 
+use emitted::{emit_relocated, files};
 use tinylidar_compile::{check, codegen, emit, quantize, Quantization};
 use tinylidar_footprint::Footprint;
 
@@ -155,28 +160,6 @@ fn esp32c3_template_builds_as_committed() {
     println!("esp32c3 template (tiny_cnn int8): flash image {flash} B, static DRAM {dram} B");
 }
 
-/// Every file under `dir` (but `target/`), relative path -> bytes, sorted.
-fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    fn walk(base: &Path, dir: &Path, out: &mut Vec<(String, Vec<u8>)>) {
-        for entry in std::fs::read_dir(dir).expect("folder exists").map(|e| e.expect("entry")) {
-            let path = entry.path();
-            let relative = path.strip_prefix(base).expect("inside").to_string_lossy().into_owned();
-            if relative == "target" {
-                continue;
-            }
-            if path.is_dir() {
-                walk(base, &path, out);
-            } else {
-                out.push((relative, std::fs::read(&path).expect("readable")));
-            }
-        }
-    }
-    let mut out = Vec::new();
-    walk(dir, dir, &mut out);
-    out.sort();
-    out
-}
-
 #[test]
 fn esp32s3_crate_is_the_esp32c3_crate_but_for_its_board_files() {
     let c3 = files(&root().join("targets/esp32c3"));
@@ -212,65 +195,12 @@ fn esp32s3_crate_is_the_esp32c3_crate_but_for_its_board_files() {
     assert!(toolchain.contains("channel = \"esp\""), "the S3 builds with the esp toolchain");
 }
 
-/// The emitted crate's files as they are committed: the source tree's absolute path (in the
-/// manifest's path dependencies and the marker) becomes `../..`, the way back from `examples/*`.
-fn relocated(files: Vec<(String, Vec<u8>)>, source_tree: &str) -> Vec<(String, Vec<u8>)> {
-    files
-        .into_iter()
-        .map(|(name, bytes)| {
-            if name == "Cargo.toml" || name == emit::target::MARKER {
-                let text = String::from_utf8(bytes).expect("UTF-8").replace(source_tree, "../..");
-                (name, text.into_bytes())
-            } else {
-                (name, bytes)
-            }
-        })
-        .collect()
-}
-
-/// TinyLidarNet L compiled to int8 as the CLI compiles it without `--scans`.
-fn tinylidarnet_l_int8() -> codegen::Module {
-    let model = root().join("models/tinylidarnet_l.onnx");
-    let graph = tinylidar_compile::import::import_path(&model).expect("imports");
-    let recording = tinylidar_scans::open(root().join("models/data/recorded_scans.mcap"))
-        .and_then(|bag| bag.read_scans(None, |_, _| {}))
-        .expect("bundled recording");
-    let inputs = check::model_inputs(&recording, &graph.metadata).expect("preprocess");
-    let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
-    tinylidar_compile::compile(graph, calibrate, &codegen::Options::named("model")).expect("int8").module
-}
-
-/// Emits `target` for `module` (compiled from `model`, the path as the CLI records it when run from
-/// the repository's root) into a fresh temporary folder; the crate's files, relocated.
-fn emit_relocated(target: &str, module: &codegen::Module, model: &str) -> Vec<(String, Vec<u8>)> {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("emitted-{target}-{}", Path::new(model).file_stem().expect("stem").to_string_lossy()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let source_tree = root().canonicalize().expect("source tree");
-    let spec = emit::target::TargetSpec { target, source_tree: &source_tree, model: Path::new(model) };
-    emit::target::emit_crate(&spec, module, &dir).unwrap_or_else(|e| panic!("--target {target} for {model}: {e}"));
-    relocated(files(&dir), source_tree.to_str().expect("UTF-8 path"))
-}
-
 #[test]
 fn examples_esp32_l_are_what_the_compiler_emits_today() {
-    let int8 = tinylidarnet_l_int8();
+    let int8 = emitted::l_int8_from_pico_example();
     for target in ["esp32c3", "esp32s3"] {
         let emitted = emit_relocated(target, &int8, "models/tinylidarnet_l.onnx");
-        let example = root().join(format!("examples/{target}-l"));
-        if std::env::var_os("TINYLIDAR_BLESS").is_some() {
-            let _ = std::fs::remove_dir_all(&example);
-            for (name, bytes) in &emitted {
-                let path = example.join(name);
-                std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
-                std::fs::write(path, bytes).expect("write");
-            }
-        }
-        let committed = files(&example);
-        let names = |files: &[(String, Vec<u8>)]| files.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
-        assert_eq!(names(&committed), names(&emitted), "examples/{target}-l has the files --target {target} writes; refresh it with TINYLIDAR_BLESS=1 cargo test --test esp32");
-        for ((name, committed), (_, emitted)) in committed.iter().zip(&emitted) {
-            assert!(committed == emitted, "examples/{target}-l/{name} differs from what --target {target} writes for models/tinylidarnet_l.onnx today; refresh it with TINYLIDAR_BLESS=1 cargo test --test esp32");
-        }
+        emitted::assert_example_is(&format!("{target}-l"), &emitted, "models/tinylidarnet_l.onnx", "esp32");
     }
 
     // The C3 one builds and fits; the S3 one is the same firmware (the test above) for a

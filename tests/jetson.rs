@@ -13,49 +13,21 @@
 //!   `aarch64-unknown-linux-musl` target, `gcc-aarch64-linux-gnu` and `qemu-user` (`.ci/run`
 //!   installs them) and the crate's dependencies fetched.
 
+mod emitted;
 mod ros;
 
 use std::path::Path;
 use std::process::Command;
 
-use ros::jetson::{build_example, example_dir, expected_l_commands, files, parse_replay, relocated, root};
-use tinylidar_compile::{codegen::Module, emit};
+use ros::jetson::{build_example, expected_l_commands, parse_replay};
 
 const RECORDING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/data/recorded_scans.mcap");
 
 #[test]
 fn examples_jetson_ros_l_is_what_the_compiler_emits_today() {
-    let pico_model = root().join("examples/pico-l/src/model");
-    let text = std::fs::read_to_string(pico_model.join("model.rs")).expect("examples/pico-l has the L module");
-    let module = Module {
-        name: "model".into(),
-        file: syn::parse_file(&text).expect("the L module parses"),
-        text,
-        weights: std::fs::read(pico_model.join("model.weights.bin")).expect("its weights"),
-    };
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emitted-jetson-ros-tinylidarnet_l");
-    let _ = std::fs::remove_dir_all(&dir);
-    let source_tree = root().canonicalize().expect("source tree");
-    // The model path as the CLI records it when run from the repository's root.
-    let spec = emit::target::TargetSpec { target: "jetson-ros", source_tree: &source_tree, model: Path::new("models/tinylidarnet_l.onnx") };
-    emit::target::emit_crate(&spec, &module, &dir).expect("emits");
-    let emitted = relocated(files(&dir), source_tree.to_str().expect("UTF-8 path"));
-
-    let example = example_dir();
-    if std::env::var_os("TINYLIDAR_BLESS").is_some() {
-        let _ = std::fs::remove_dir_all(&example);
-        for (name, bytes) in &emitted {
-            let path = example.join(name);
-            std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
-            std::fs::write(path, bytes).expect("write");
-        }
-    }
-    let committed = files(&example);
-    let names = |files: &[(String, Vec<u8>)]| files.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
-    assert_eq!(names(&committed), names(&emitted), "examples/jetson-ros-l has the files --target jetson-ros writes; refresh it with TINYLIDAR_BLESS=1 cargo test --test jetson");
-    for ((name, committed), (_, emitted)) in committed.iter().zip(&emitted) {
-        assert!(committed == emitted, "examples/jetson-ros-l/{name} differs from what --target jetson-ros writes for models/tinylidarnet_l.onnx today; refresh it with TINYLIDAR_BLESS=1 cargo test --test jetson");
-    }
+    let model = "models/tinylidarnet_l.onnx";
+    let emitted = emitted::emit_relocated("jetson-ros", &emitted::l_int8_from_pico_example(), model);
+    emitted::assert_example_is("jetson-ros-l", &emitted, model, "jetson");
 }
 
 #[test]

@@ -24,13 +24,16 @@
 //! in place, a crate whose files are older than the previous build would get that build's ELF. Needs the `thumbv6m-none-eabi` target and
 //! the template's dependencies fetched (`.ci/run` does both).
 
+mod emitted;
+
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Mutex;
 use std::time::Instant;
 
-use tinylidar_compile::{check, codegen, emit, quantize, Quantization};
+use emitted::files;
+use tinylidar_compile::{check, codegen, quantize, Quantization};
 use tinylidar_footprint::{Firmware, StackAnalysis};
 
 /// Serialises the builds: they share a target folder and the binary's path in it.
@@ -114,44 +117,6 @@ fn pico_template_builds_as_committed() {
     assert!(fw.program.functions.values().any(|f| f.name.contains("__cortex_m_rt_main")), "the firmware's main is linked");
 }
 
-/// Every file under `dir` (but `target/`), relative path -> bytes, sorted.
-fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    fn walk(base: &Path, dir: &Path, out: &mut Vec<(String, Vec<u8>)>) {
-        for entry in std::fs::read_dir(dir).expect("folder exists").map(|e| e.expect("entry")) {
-            let path = entry.path();
-            let relative = path.strip_prefix(base).expect("inside").to_string_lossy().into_owned();
-            if relative == "target" {
-                continue;
-            }
-            if path.is_dir() {
-                walk(base, &path, out);
-            } else {
-                out.push((relative, std::fs::read(&path).expect("readable")));
-            }
-        }
-    }
-    let mut out = Vec::new();
-    walk(dir, dir, &mut out);
-    out.sort();
-    out
-}
-
-/// The emitted crate's files as they are committed: the source tree's absolute path (in the
-/// manifest's path dependencies and the marker) becomes `../..`, the way back from `examples/pico-l`.
-fn relocated(files: Vec<(String, Vec<u8>)>, source_tree: &str) -> Vec<(String, Vec<u8>)> {
-    files
-        .into_iter()
-        .map(|(name, bytes)| {
-            if name == "Cargo.toml" || name == emit::target::MARKER {
-                let text = String::from_utf8(bytes).expect("UTF-8").replace(source_tree, "../..");
-                (name, text.into_bytes())
-            } else {
-                (name, bytes)
-            }
-        })
-        .collect()
-}
-
 #[test]
 fn examples_pico_l_is_what_the_compiler_emits_today_and_builds() {
     let model = root().join("models/tinylidarnet_l.onnx");
@@ -162,29 +127,9 @@ fn examples_pico_l_is_what_the_compiler_emits_today_and_builds() {
     let inputs = check::model_inputs(&recording, &graph.metadata).expect("preprocess");
     let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
     let int8 = tinylidar_compile::compile(graph, calibrate, &codegen::Options::named("model")).expect("int8");
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emitted-pico-tinylidarnet_l");
-    let _ = std::fs::remove_dir_all(&dir);
-    let source_tree = root().canonicalize().expect("source tree");
-    // The model path as the CLI records it when run from the repository's root.
-    let spec = emit::target::TargetSpec { target: "pico", source_tree: &source_tree, model: Path::new("models/tinylidarnet_l.onnx") };
-    emit::target::emit_crate(&spec, &int8.module, &dir).expect("emits");
-
-    let emitted = relocated(files(&dir), source_tree.to_str().expect("UTF-8 path"));
+    let emitted = emitted::emit_relocated("pico", &int8.module, "models/tinylidarnet_l.onnx");
+    emitted::assert_example_is("pico-l", &emitted, "models/tinylidarnet_l.onnx", "pico");
     let example = root().join("examples/pico-l");
-    if std::env::var_os("TINYLIDAR_BLESS").is_some() {
-        let _ = std::fs::remove_dir_all(&example);
-        for (name, bytes) in &emitted {
-            let path = example.join(name);
-            std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
-            std::fs::write(path, bytes).expect("write");
-        }
-    }
-    let committed = files(&example);
-    let names = |files: &[(String, Vec<u8>)]| files.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
-    assert_eq!(names(&committed), names(&emitted), "examples/pico-l has the files --target pico writes; refresh it with TINYLIDAR_BLESS=1 cargo test --test pico");
-    for ((name, committed), (_, emitted)) in committed.iter().zip(&emitted) {
-        assert!(committed == emitted, "examples/pico-l/{name} differs from what --target pico writes for models/tinylidarnet_l.onnx today; refresh it with TINYLIDAR_BLESS=1 cargo test --test pico");
-    }
 
     let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
     assert_builds_clean(&staged(&example, &size_crate_dir()));

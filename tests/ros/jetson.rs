@@ -7,7 +7,7 @@ use std::process::Command;
 use std::sync::Mutex;
 
 use tinylidar::models::tinylidarnet_l_int8 as l_int8;
-use tinylidar_compile::{check, emit, import};
+use tinylidar_compile::{check, import};
 use tinylidar_runtime::{CommandConfig, CommandMapper, LinearMap};
 
 /// The cross target for a Jetson: static, so it runs on JetPack 5's glibc 2.31 as on newer ones.
@@ -118,44 +118,6 @@ pub fn parse_replay(stdout: &str) -> Vec<Drive> {
                 scan: fields[0].parse().expect("scan index"),
                 steering_rad: fields[2].parse().expect("steering"),
                 speed_mps: fields[3].parse().expect("speed"),
-            }
-        })
-        .collect()
-}
-
-/// Every file under `dir` (but `target/`), relative path -> bytes, sorted.
-pub fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    fn walk(base: &Path, dir: &Path, out: &mut Vec<(String, Vec<u8>)>) {
-        for entry in std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())).map(|e| e.expect("entry")) {
-            let path = entry.path();
-            let relative = path.strip_prefix(base).expect("inside").to_string_lossy().into_owned();
-            if relative == "target" {
-                continue;
-            }
-            if path.is_dir() {
-                walk(base, &path, out);
-            } else {
-                out.push((relative, std::fs::read(&path).expect("readable")));
-            }
-        }
-    }
-    let mut out = Vec::new();
-    walk(dir, dir, &mut out);
-    out.sort();
-    out
-}
-
-/// The emitted crate's files as they are committed: the source tree's absolute path (in the
-/// manifest's path dependencies and the marker) becomes `../..`, the way back from `examples/*`.
-pub fn relocated(files: Vec<(String, Vec<u8>)>, source_tree: &str) -> Vec<(String, Vec<u8>)> {
-    files
-        .into_iter()
-        .map(|(name, bytes)| {
-            if name == "Cargo.toml" || name == emit::target::MARKER {
-                let text = String::from_utf8(bytes).expect("UTF-8").replace(source_tree, "../..");
-                (name, text.into_bytes())
-            } else {
-                (name, bytes)
             }
         })
         .collect()
