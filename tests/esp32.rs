@@ -33,7 +33,7 @@ use std::process::Command;
 use std::sync::Mutex;
 
 use emitted::{emit_relocated, files};
-use tinylidar_compile::{check, codegen, emit, quantize, Quantization};
+use tinylidar_compile::{codegen, emit};
 use tinylidar_footprint::Footprint;
 
 /// Serialises the builds: they share a target folder and the binary's path in it.

@@ -5,6 +5,7 @@
 //!   path (committed as `../..`). The model in it is the int8 L module of `examples/pico-l`, which
 //!   tests/pico.rs checks against a fresh compile; here it goes through the real emitter again
 //!   instead of a second calibration. Refresh with `TINYLIDAR_BLESS=1 cargo test --test jetson`.
+//! - The node crate's own unit tests pass on the example (with both transports).
 //! - The example cross-builds for aarch64 (`aarch64-unknown-linux-musl`: a static binary that runs
 //!   on any JetPack), and `tinylidar-ros replay` under `qemu-aarch64` prints, for every bundled
 //!   recorded scan, exactly the command the x86-64 build prints, and both equal what the
@@ -28,6 +29,13 @@ fn examples_jetson_ros_l_is_what_the_compiler_emits_today() {
     let model = "models/tinylidarnet_l.onnx";
     let emitted = emitted::emit_relocated("jetson-ros", &emitted::l_int8_from_pico_example(), model);
     emitted::assert_example_is("jetson-ros-l", &emitted, model, "jetson");
+}
+
+#[test]
+fn the_node_crates_unit_tests_pass_on_the_example() {
+    let stdout = ros::jetson::test_example();
+    // `--quiet` prints one line per test binary: the crate has tests, and they ran.
+    assert!(stdout.contains("test result: ok") && !stdout.contains(" 0 passed"), "{stdout}");
 }
 
 #[test]

@@ -62,6 +62,24 @@ pub fn build_example(target: Option<&str>) -> PathBuf {
     }
 }
 
+/// Runs the node crate's own unit tests (parameters, driver, node loop, stats, the ROS 1 wire
+/// format) on the example, in release so they reuse the dependencies of [`build_example`].
+pub fn test_example() -> String {
+    let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let output = Command::new(cargo)
+        .args(["test", "--release", "--offline", "--quiet"])
+        .args(HOST_FEATURES)
+        .current_dir(example_dir())
+        .env("CARGO_TARGET_DIR", build_dir())
+        .env_remove("RUSTFLAGS")
+        .output()
+        .expect("cargo runs");
+    let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
+    assert!(output.status.success(), "the node crate's unit tests failed:\n{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
+    stdout
+}
+
 /// One drive command: the scan it answers, steering (rad) and speed (m/s).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Drive {
