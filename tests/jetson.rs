@@ -40,7 +40,7 @@ fn the_node_crates_unit_tests_pass_on_the_example() {
 
 #[test]
 fn aarch64_build_replays_the_recorded_scans_bit_identical_to_the_host() {
-    let expected = expected_l_commands(Path::new(RECORDING));
+    let expected = expected_l_commands();
     let x86 = build_example(None);
     let aarch64 = build_example(Some(ros::jetson::AARCH64));
     let replay = |runner: Option<&str>, binary: &Path| {

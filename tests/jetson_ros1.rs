@@ -23,8 +23,7 @@ use std::process::Command;
 
 use node::Subject;
 
-/// The crate under test: the bundled L model's example crate (`node::template()` for the
-/// template with its small default model).
+/// The crate under test: the bundled L model's example crate.
 fn subject() -> Subject {
     node::l_example()
 }

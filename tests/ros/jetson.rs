@@ -1,14 +1,10 @@
-//! Building `examples/jetson-ros-l` (the ROS node with TinyLidarNet L in int8) and the commands it
-//! must publish: the workspace's own build of the same generated module, on the scans as the
-//! compiler preprocesses them, through the runtime's command mapping with the module's maps.
+//! Building `examples/jetson-ros-l` (the ROS node with TinyLidarNet L in int8), and reading the
+//! commands `tinylidar-ros replay` prints (what they must be: [`super::node::expected`]).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Mutex;
 
-use tinylidar::models::tinylidarnet_l_int8 as l_int8;
-use tinylidar_compile::{check, import};
-use tinylidar_runtime::{CommandConfig, CommandMapper, LinearMap};
 
 /// The cross target for a Jetson: static, so it runs on JetPack 5's glibc 2.31 as on newer ones.
 pub const AARCH64: &str = "aarch64-unknown-linux-musl";
@@ -95,32 +91,13 @@ impl Drive {
     }
 }
 
-/// What the node must command for each scan of `recording` (the watchdog on the scans' stamps,
-/// as `tinylidar-ros replay` runs it).
-pub fn expected_l_commands(recording: &Path) -> Vec<Drive> {
-    let recording = tinylidar_scans::open(recording).and_then(|bag| bag.read_scans(None, |_, _| {})).expect("bundled recording");
-    let graph = import::import_path(&root().join("models/tinylidarnet_l.onnx")).expect("the L model imports");
-    let inputs = check::model_inputs(&recording, &graph.metadata).expect("the bundled scans preprocess");
-    let maps = CommandConfig::new(
-        LinearMap::new(l_int8::STEERING_OFFSET_RAD, l_int8::STEERING_SCALE_RAD),
-        LinearMap::new(l_int8::SPEED_OFFSET_MPS, l_int8::SPEED_SCALE_MPS),
-    );
-    let mut mapper = CommandMapper::new(maps).expect("valid maps");
-    let mut scratch = Box::new(l_int8::Scratch::new());
-    let us = |s: &tinylidar_scans::Scan| i128::from(s.stamp.sec) * 1_000_000 + i128::from(s.stamp.nanosec / 1_000);
-    let first = us(&recording.scans[0]);
-    recording
-        .scans
+/// What the node must command for each bundled recorded scan, indexed as `tinylidar-ros replay`
+/// prints them: [`super::node::expected`] for the L example.
+pub fn expected_l_commands() -> Vec<Drive> {
+    super::node::expected(&super::node::l_example(), &super::node::recording())
         .iter()
-        .zip(&inputs)
         .enumerate()
-        .map(|(scan, (recorded, input))| {
-            let now_us = u64::try_from(us(recorded) - first).expect("stamps ascend");
-            mapper.feed_scan(now_us);
-            let [steering, speed] = l_int8::predict(input.as_slice().try_into().expect("INPUT_LEN"), &mut scratch);
-            let command = mapper.command(steering, speed, now_us).command;
-            Drive { scan, steering_rad: command.steering_rad, speed_mps: command.speed_mps }
-        })
+        .map(|(scan, e)| Drive { scan, steering_rad: e.steering_rad, speed_mps: e.speed_mps })
         .collect()
 }
 

@@ -1,7 +1,7 @@
 //! The recorded scans and the commands the node must answer them with, stamps included (for the
 //! ROS 1 interop test; the build is in [`super::jetson`]).
 
-use tinylidar::models::{tiny_cnn_int8, tinylidarnet_l_int8 as l_int8};
+use tinylidar::models::tinylidarnet_l_int8 as l_int8;
 use tinylidar_compile::{check, import};
 use tinylidar_runtime::{CommandConfig, CommandMapper, LinearMap};
 
@@ -17,19 +17,6 @@ pub struct Subject {
     pub predict: fn(&[f32]) -> [f32; 2],
     /// The module's output maps (steering, speed).
     pub maps: (LinearMap, LinearMap),
-}
-
-/// The template as committed: its default model is tests/data/models/tiny_cnn.onnx in int8.
-pub fn template() -> Subject {
-    Subject {
-        crate_dir: "targets/jetson-ros",
-        onnx: "tests/data/models/tiny_cnn.onnx",
-        predict: |input| tiny_cnn_int8::predict(input.try_into().expect("INPUT_LEN"), &mut Box::new(tiny_cnn_int8::Scratch::new())),
-        maps: (
-            LinearMap::new(tiny_cnn_int8::STEERING_OFFSET_RAD, tiny_cnn_int8::STEERING_SCALE_RAD),
-            LinearMap::new(tiny_cnn_int8::SPEED_OFFSET_MPS, tiny_cnn_int8::SPEED_SCALE_MPS),
-        ),
-    }
 }
 
 /// examples/jetson-ros-l: what `--target jetson-ros` writes for TinyLidarNet L (its int8 module).
