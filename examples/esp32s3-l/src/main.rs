@@ -172,7 +172,7 @@ fn main() -> ! {
             halt()
         }
     }
-    let neutral = actuators::pulses_us(&tinylidar_runtime::Command::NEUTRAL);
+    let neutral = actuators::ACTUATORS.pulses_us(&tinylidar_runtime::Command::NEUTRAL);
     set_pulse(&mut steering, neutral.0);
     set_pulse(&mut throttle, neutral.1);
 
@@ -195,7 +195,7 @@ fn main() -> ! {
         }
         let now_us = clock.now_us();
         if now_us >= next_control_us {
-            let (steering_us, throttle_us) = actuators::pulses_us(&firmware.actuator_command(now_us));
+            let (steering_us, throttle_us) = actuators::ACTUATORS.pulses_us(&firmware.actuator_command(now_us));
             set_pulse(&mut steering, steering_us);
             set_pulse(&mut throttle, throttle_us);
             next_control_us = now_us + CONTROL_PERIOD_US;

@@ -201,7 +201,7 @@ fn main() -> ! {
     pwm.set_div_frac(0);
     pwm.set_top(actuators::PERIOD_US - 1);
     let (steering, throttle) = (&mut pwm.channel_a, &mut pwm.channel_b);
-    let neutral = actuators::pulses_us(&tinylidar_runtime::Command::NEUTRAL);
+    let neutral = actuators::ACTUATORS.pulses_us(&tinylidar_runtime::Command::NEUTRAL);
     set_pulse(steering, neutral.0);
     set_pulse(throttle, neutral.1);
     steering.output_to(pins.gpio16);
@@ -226,7 +226,7 @@ fn main() -> ! {
         }
         let now_us = clock.now_us();
         if now_us >= next_control_us {
-            let (steering_us, throttle_us) = actuators::pulses_us(&firmware.actuator_command(now_us));
+            let (steering_us, throttle_us) = actuators::ACTUATORS.pulses_us(&firmware.actuator_command(now_us));
             set_pulse(&mut pwm.channel_a, steering_us);
             set_pulse(&mut pwm.channel_b, throttle_us);
             next_control_us = now_us + CONTROL_PERIOD_US;

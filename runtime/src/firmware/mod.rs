@@ -4,6 +4,7 @@
 //! mapping, the fail-safe, counters) is here, the same on every board and on the host.
 //!
 //! - [`protocol`]: the wire format, with its byte tables.
+//! - [`pulse`]: the servo's and ESC's 50 Hz RC pulses for a command, with their calibration.
 //! - [`Model`]: the generated module behind a two-method trait ([`firmware_model!`](crate::firmware_model) writes it).
 //! - [`Clock`]: monotonic microseconds from the board's timer.
 //!
@@ -67,6 +68,7 @@
 //! ```
 
 pub mod protocol;
+pub mod pulse;
 
 use core::fmt;
 
