@@ -127,6 +127,22 @@ pub enum EvalError {
         /// The valid range.
         reason: String,
     },
+    /// A file (shard, ONNX model) could not be read.
+    #[error("cannot read {path}: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
+    /// A shard file is malformed or does not belong with the others being merged.
+    #[error("{path}: {reason}")]
+    Merge {
+        /// The shard file at fault.
+        path: PathBuf,
+        /// What is wrong.
+        reason: String,
+    },
     /// An output file or folder could not be written.
     #[error("cannot write {path}: {source}")]
     Write {

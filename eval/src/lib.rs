@@ -17,15 +17,21 @@ pub mod model;
 pub mod policy;
 pub mod report;
 pub mod run;
+pub mod shard;
 pub mod svg;
 
 pub use error::EvalError;
 pub use policy::PolicySpec;
 pub use report::Report;
 pub use run::{EvalConfig, LoadedTrack};
+pub use shard::{Shard, ShardReport};
 
-use crate::report::{compare, ModelInfo};
-use crate::run::{run_cell, RunProgress};
+use std::collections::hash_map::{Entry, HashMap};
+
+use rayon::prelude::*;
+
+use crate::report::ModelInfo;
+use crate::run::{CellDriver, RunProgress};
 
 /// The preprocessing and output maps of every model policy, and a warning for each model that
 /// lacks (some of) the `tinylidar.*` metadata, naming the defaulted keys.
@@ -53,29 +59,54 @@ pub fn inspect_models(specs: &[PolicySpec]) -> Result<(Vec<ModelInfo>, Vec<Strin
     Ok((models, warnings))
 }
 
-/// Runs every policy on every track (track by track) and gathers the report.
+/// Runs every policy on every track and gathers the report (cells track by track, then policy
+/// by policy, runs by seed). The runs are spread over the threads of the current rayon pool
+/// (run it inside `ThreadPool::install` to limit them); the report does not depend on the
+/// number of threads. `progress` is called from the worker threads as each run finishes.
 pub fn evaluate(
     specs: &[PolicySpec],
     tracks: &[LoadedTrack],
     cfg: &EvalConfig,
-    progress: &mut dyn FnMut(RunProgress<'_>),
+    progress: &(dyn Fn(RunProgress<'_>) + Sync),
 ) -> Result<Report, EvalError> {
+    let whole = evaluate_shard(specs, tracks, cfg, Shard::WHOLE, progress)?;
+    Ok(whole.header.report(whole.runs.into_iter().map(|(_, r)| r).collect()))
+}
+
+/// Makes the runs of `shard` (see [`shard`] for which) in parallel, as [`evaluate`] does.
+pub fn evaluate_shard(
+    specs: &[PolicySpec],
+    tracks: &[LoadedTrack],
+    cfg: &EvalConfig,
+    shard: Shard,
+    progress: &(dyn Fn(RunProgress<'_>) + Sync),
+) -> Result<ShardReport, EvalError> {
     cfg.validate()?;
-    let (models, warnings) = inspect_models(specs)?;
-    let mut cells = Vec::new();
-    for track in tracks {
-        for spec in specs {
-            cells.push(run_cell(spec, track, cfg, progress)?);
-        }
-    }
-    let comparisons = compare(&cells);
-    Ok(Report {
-        settings: cfg.clone(),
-        control_hz: 1.0 / tinylidar_sim::sim::CONTROL_PERIOD_S,
-        tracks: tracks.iter().map(|t| t.dir.clone()).collect(),
-        models,
-        cells,
-        comparisons,
-        warnings,
+    let header = shard::header(specs, tracks, cfg)?;
+    let mine: Vec<usize> = (0..header.total_runs()).filter(|&k| shard.contains(k)).collect();
+    let results = mine
+        .par_iter()
+        // One driver per cell and rayon job, built when the job first meets the cell: a model is
+        // loaded once per thread and cell rather than once per run.
+        .map_init(HashMap::<(usize, usize), CellDriver>::new, |drivers, &k| {
+            let (t, p, index) = header.slot(k);
+            let driver = match drivers.entry((t, p)) {
+                Entry::Occupied(e) => e.into_mut(),
+                Entry::Vacant(e) => e.insert(CellDriver::new(&specs[p], &tracks[t], cfg)?),
+            };
+            let run = driver.run(cfg, index)?;
+            progress(RunProgress {
+                policy: &header.policies[p].label,
+                track: &header.tracks[t].name,
+                index,
+                run: &run,
+            });
+            Ok((k, run))
+        })
+        .collect::<Result<Vec<_>, EvalError>>()?;
+    Ok(ShardReport {
+        shard,
+        header,
+        runs: results,
     })
 }

@@ -28,7 +28,7 @@ pub struct ModelInfo {
     /// `[offset, scale]` of the speed map, m/s.
     pub speed_map: [f32; 2],
     /// Metadata keys that were missing and took their defaults.
-    pub defaulted: Vec<&'static str>,
+    pub defaulted: Vec<String>,
 }
 
 impl ModelInfo {
@@ -42,7 +42,7 @@ impl ModelInfo {
             input_scale: meta.contract.input_scale,
             steering_map: [meta.contract.steering.offset, meta.contract.steering.scale],
             speed_map: [meta.contract.speed.offset, meta.contract.speed.scale],
-            defaulted: meta.missing.clone(),
+            defaulted: meta.missing.iter().map(|k| k.to_string()).collect(),
         }
     }
 }

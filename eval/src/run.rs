@@ -14,7 +14,7 @@ use tinylidar_sim::sim::{SimConfig, Simulator, CONTROL_PERIOD_S};
 use tinylidar_sim::track::Track;
 
 use crate::error::EvalError;
-use crate::policy::PolicySpec;
+use crate::policy::{AnyPolicy, PolicySpec};
 
 /// Default runs per policy and track (the paper's 10).
 pub const DEFAULT_RUNS: usize = 10;
@@ -158,6 +158,11 @@ pub struct CellResult {
 impl CellResult {
     /// Summarises `runs`.
     pub fn new(policy: &PolicySpec, track: &str, runs: Vec<RunResult>) -> CellResult {
+        CellResult::from_runs(policy.label(), policy.onnx_file(), track, runs)
+    }
+
+    /// Summarises `runs` of the policy labelled `policy` (ONNX file `onnx`) on `track`.
+    pub fn from_runs(policy: String, onnx: Option<PathBuf>, track: &str, runs: Vec<RunResult>) -> CellResult {
         let n = runs.len();
         let completed = runs.iter().filter(|r| r.completed).count();
         let laps: Vec<f64> = runs
@@ -168,8 +173,8 @@ impl CellResult {
         let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
         let progress: Vec<f64> = runs.iter().map(|r| r.progress).collect();
         CellResult {
-            policy: policy.label(),
-            onnx: policy.onnx_file(),
+            policy,
+            onnx,
             track: track.to_string(),
             runs_total: n,
             completed,
@@ -235,34 +240,48 @@ pub struct RunProgress<'a> {
     pub run: &'a RunResult,
 }
 
+/// The `termination` names a run can have (as in the JSON).
+pub const TERMINATIONS: [&str; 3] = ["laps_completed", "collision", "timeout"];
+
 fn termination_name(t: Termination) -> &'static str {
     match t {
-        Termination::LapsCompleted => "laps_completed",
-        Termination::Collision => "collision",
-        Termination::Timeout => "timeout",
+        Termination::LapsCompleted => TERMINATIONS[0],
+        Termination::Collision => TERMINATIONS[1],
+        Termination::Timeout => TERMINATIONS[2],
     }
 }
 
-/// Runs `spec` `cfg.runs` times on `track`, calling `progress` after each run.
-pub fn run_cell(
-    spec: &PolicySpec,
-    track: &LoadedTrack,
-    cfg: &EvalConfig,
-    progress: &mut dyn FnMut(RunProgress<'_>),
-) -> Result<CellResult, EvalError> {
-    cfg.validate()?;
-    let name = track.track.name.clone();
-    let sim_cfg = cfg.sim_config(spec);
-    let mut policy = spec.build(&track.track, &sim_cfg)?;
-    let mut sim =
-        Simulator::new(track.track.clone(), sim_cfg).map_err(|source| EvalError::Sim {
+/// The policy and simulator of one cell (policy x track), reused over its runs: every run
+/// resets both from its seed, so a run's result does not depend on which runs came before it
+/// (what makes parallel and sharded evaluations give the serial run's results).
+pub struct CellDriver {
+    label: String,
+    track: String,
+    policy: AnyPolicy,
+    sim: Simulator,
+}
+
+impl CellDriver {
+    /// Builds `spec`'s policy and a simulator for `track` with `cfg`'s LiDAR.
+    pub fn new(spec: &PolicySpec, track: &LoadedTrack, cfg: &EvalConfig) -> Result<CellDriver, EvalError> {
+        let name = track.track.name.clone();
+        let sim_cfg = cfg.sim_config(spec);
+        let policy = spec.build(&track.track, &sim_cfg)?;
+        let sim = Simulator::new(track.track.clone(), sim_cfg).map_err(|source| EvalError::Sim {
             track: name.clone(),
             source,
         })?;
-    let label = spec.label();
-    let mut runs = Vec::with_capacity(cfg.runs);
-    for i in 0..cfg.runs {
-        let seed = cfg.seed + i as u64;
+        Ok(CellDriver {
+            label: spec.label(),
+            track: name,
+            policy,
+            sim,
+        })
+    }
+
+    /// Run `index` of the cell (seed `cfg.seed + index`).
+    pub fn run(&mut self, cfg: &EvalConfig, index: usize) -> Result<RunResult, EvalError> {
+        let seed = cfg.seed + index as u64;
         let ep_cfg = EpisodeConfig {
             seed,
             laps: cfg.laps,
@@ -271,15 +290,15 @@ pub fn run_cell(
             ..EpisodeConfig::default()
         };
         let t0 = Instant::now();
-        let ep = run_episode(&mut sim, &mut policy, &ep_cfg).map_err(|source| EvalError::Sim {
-            track: name.clone(),
+        let ep = run_episode(&mut self.sim, &mut self.policy, &ep_cfg).map_err(|source| EvalError::Sim {
+            track: self.track.clone(),
             source,
         })?;
         let wall_s = t0.elapsed().as_secs_f64();
-        if let Some(reason) = policy.take_error() {
+        if let Some(reason) = self.policy.take_error() {
             return Err(EvalError::Drive {
-                policy: label,
-                track: name,
+                policy: self.label.clone(),
+                track: self.track.clone(),
                 seed,
                 reason,
             });
@@ -291,9 +310,9 @@ pub fn run_cell(
             .map(|s| [s.time_s, s.pose[0], s.pose[1], s.speed_m_s])
             .collect();
         // The final state (after the last action) closes the trajectory.
-        let end = sim.observation();
+        let end = self.sim.observation();
         trace.push([end.time_s, end.pose[0], end.pose[1], end.speed_m_s]);
-        let run = RunResult {
+        Ok(RunResult {
             seed,
             termination: termination_name(o.termination),
             completed: o.termination == Termination::LapsCompleted,
@@ -301,17 +320,33 @@ pub fn run_cell(
             progress: o.progress_fraction,
             time_s: o.time_s,
             start_pose: o.start_pose,
-            fail_safe_steps: policy.fail_safe_steps(),
+            fail_safe_steps: self.policy.fail_safe_steps(),
             wall_s,
             trace,
-        };
+        })
+    }
+}
+
+/// Runs `spec` `cfg.runs` times on `track`, one after another, calling `progress` after each
+/// run ([`crate::evaluate`] spreads the runs over threads).
+pub fn run_cell(
+    spec: &PolicySpec,
+    track: &LoadedTrack,
+    cfg: &EvalConfig,
+    progress: &mut dyn FnMut(RunProgress<'_>),
+) -> Result<CellResult, EvalError> {
+    cfg.validate()?;
+    let mut driver = CellDriver::new(spec, track, cfg)?;
+    let mut runs = Vec::with_capacity(cfg.runs);
+    for i in 0..cfg.runs {
+        let run = driver.run(cfg, i)?;
         progress(RunProgress {
-            policy: &label,
-            track: &name,
+            policy: &driver.label,
+            track: &driver.track,
             index: i,
             run: &run,
         });
         runs.push(run);
     }
-    Ok(CellResult::new(spec, &name, runs))
+    Ok(CellResult::new(spec, &driver.track, runs))
 }

@@ -247,12 +247,17 @@ fn report_table_json_and_plots_hold_what_was_run() {
         ))
         .unwrap(),
     ];
-    let mut seen = Vec::new();
-    let report = evaluate(&specs, std::slice::from_ref(track), &cfg, &mut |p| {
-        seen.push((p.policy.to_string(), p.index))
+    // The progress callback runs on the worker threads.
+    let seen = std::sync::Mutex::new(Vec::new());
+    let report = evaluate(&specs, std::slice::from_ref(track), &cfg, &|p| {
+        seen.lock().unwrap().push((p.policy.to_string(), p.index))
     })
     .unwrap();
-    assert_eq!(seen.len(), 6);
+    let mut seen = seen.into_inner().unwrap();
+    seen.sort();
+    let mut want: Vec<_> = specs.iter().flat_map(|s| [(s.label(), 0), (s.label(), 1)]).collect();
+    want.sort();
+    assert_eq!(seen, want);
     assert_eq!(report.cells.len(), 3);
     // The trained models carry their metadata, so nothing falls back to defaults.
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);

@@ -1,6 +1,6 @@
 //! `tinylidar-eval`: closed-loop evaluation of driving policies in the simulator, reported in
 //! the TinyLidarNet paper's Table III layout (completed runs / N, average lap time over completed
-//! runs, average progress), with JSON and SVG plots.
+//! runs, average progress), with JSON and, where asked, SVG plots.
 //!
 //! ```text
 //! cargo run --release --bin tinylidar-eval -- \
@@ -9,24 +9,67 @@
 //! ```
 //!
 //! A `--track` is a map folder (map YAML + `*centerline.csv`) or the name of one under
-//! `--tracks-dir` (default `../shared/tracks` next to the repository). One line per run goes to
-//! stderr; the table goes to stdout. Exit status 1 on any error, with a message naming the
-//! culprit.
+//! `--tracks-dir` (default `../shared/tracks` next to the repository). One line per finished run
+//! goes to stderr; the table goes to stdout. Exit status 1 on any error, with a message naming
+//! the culprit.
+//!
+//! The runs (policy x track x seed) are spread over all cores; `--jobs N` limits the threads.
+//! The report is the same whatever the number of threads (every run has its own seed).
+//!
+//! Plots are written only with `--plots DIR` (two SVGs per policy and track);
+//! `--plot-policy P` / `--plot-track T` (repeatable) plot only the cells that match.
+//!
+//! Sharding over machines: `--shard i/n` (1-based, `1/3`, `2/3`, `3/3`) makes run `k` of the
+//! report's order (tracks, then policies, then seeds) when `k % n == i - 1`, and writes a shard
+//! file with `--json` (required). Every shard gets the same flags apart from `--shard`, `--json`
+//! and `--jobs`. `merge` checks that the shards belong together (settings, tracks and model
+//! fingerprints; each shard once, none missing) and prints and writes the report the unsharded
+//! run gives:
+//!
+//! ```text
+//! tinylidar-eval --policy int8:tinylidarnet_s --track gym --runs 10 --shard 1/2 --json s1.json
+//! tinylidar-eval --policy int8:tinylidarnet_s --track gym --runs 10 --shard 2/2 --json s2.json
+//! tinylidar-eval merge s1.json s2.json --json eval.json
+//! ```
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use clap::Parser;
+use clap::{Parser, Subcommand};
 use tinylidar_eval::policy::compiled_names;
-use tinylidar_eval::report::{table, to_json};
+use tinylidar_eval::report::{table, to_json, Report};
 use tinylidar_eval::run::{load_track, resolve_track, RunProgress};
+use tinylidar_eval::shard::merge;
 use tinylidar_eval::svg::write_plots;
-use tinylidar_eval::{evaluate, inspect_models, EvalConfig, EvalError, PolicySpec};
+use tinylidar_eval::{evaluate_shard, inspect_models, EvalConfig, EvalError, PolicySpec, Shard, ShardReport};
 
 /// Closed-loop evaluation of driving policies (Table III of the TinyLidarNet paper).
 #[derive(Parser, Debug)]
-#[command(name = "tinylidar-eval", version)]
+#[command(name = "tinylidar-eval", version, args_conflicts_with_subcommands = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    args: Args,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Merge the shard files of one evaluation (`--shard i/n --json FILE`, all n of them) into
+    /// its report: the table on stdout, the report JSON with --json.
+    Merge {
+        /// The shard files, in any order.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        /// Write the merged report as JSON here.
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+}
+
+#[derive(clap::Args, Debug)]
 struct Args {
     /// Policy: `expert`, `tract:<model.onnx>`, `compiled:<name>` (fp32) or `int8:<name>` (repeatable; default expert).
     #[arg(long = "policy", short = 'p')]
@@ -52,20 +95,37 @@ struct Args {
     /// Seed of run 0 (run i uses seed + i; the same starts for every policy).
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Write the full report as JSON here.
+    /// Write the full report as JSON here (with --shard: the shard file).
     #[arg(long)]
     json: Option<PathBuf>,
-    /// Write trajectory and speed SVG plots into this folder.
+    /// Write trajectory and speed SVG plots into this folder (nothing is plotted without it).
     #[arg(long)]
     plots: Option<PathBuf>,
+    /// Plot only this policy's cells (repeatable; needs --plots).
+    #[arg(long)]
+    plot_policy: Vec<String>,
+    /// Plot only this track's cells (repeatable; needs --plots).
+    #[arg(long)]
+    plot_track: Vec<String>,
+    /// Worker threads (default: all cores).
+    #[arg(long, short = 'j')]
+    jobs: Option<usize>,
+    /// Make only shard i of n of the runs (1-based: 1/3, 2/3, 3/3) and write it with --json;
+    /// `tinylidar-eval merge` joins the shards.
+    #[arg(long)]
+    shard: Option<String>,
     /// List the models compiled into this binary and exit.
     #[arg(long)]
     list_models: bool,
 }
 
 fn main() -> ExitCode {
-    let args = Args::parse();
-    match run(args) {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Some(Command::Merge { shards, json }) => merge_files(&shards, json.as_deref()),
+        None => run(cli.args),
+    };
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("tinylidar-eval: error: {e}");
@@ -109,11 +169,70 @@ fn run(args: Args) -> Result<(), EvalError> {
     for w in &warnings {
         eprintln!("warning: {w}");
     }
-    let total = specs.len() * tracks.len() * cfg.runs;
-    let mut done = 0usize;
+    let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
+    if shard.is_some() && args.json.is_none() {
+        return Err(EvalError::Config {
+            field: "--shard",
+            value: args.shard.clone().unwrap_or_default(),
+            reason: "needs --json FILE to write the shard to (`tinylidar-eval merge` reads it)".into(),
+        });
+    }
+    if shard.is_some() && args.plots.is_some() {
+        return Err(EvalError::Config {
+            field: "--plots",
+            value: args.plots.as_ref().map(|p| p.display().to_string()).unwrap_or_default(),
+            reason: "a shard holds only part of each cell's runs; plot unsharded (--plot-policy/--plot-track pick cells)".into(),
+        });
+    }
+    if args.plots.is_none() && !(args.plot_policy.is_empty() && args.plot_track.is_empty()) {
+        return Err(EvalError::Config {
+            field: "--plot-policy/--plot-track",
+            value: [args.plot_policy.clone(), args.plot_track.clone()].concat().join(", "),
+            reason: "choose cells to plot together with --plots DIR".into(),
+        });
+    }
+    for p in &args.plot_policy {
+        if !specs.iter().any(|s| &s.label() == p) {
+            return Err(EvalError::Config {
+                field: "--plot-policy",
+                value: p.clone(),
+                reason: format!("is not one of the policies: {}", policies.join(", ")),
+            });
+        }
+    }
+    for t in &args.plot_track {
+        if !tracks.iter().any(|l| &l.track.name == t) {
+            let names: Vec<_> = tracks.iter().map(|l| l.track.name.as_str()).collect();
+            return Err(EvalError::Config {
+                field: "--plot-track",
+                value: t.clone(),
+                reason: format!("is not one of the tracks: {}", names.join(", ")),
+            });
+        }
+    }
+    if args.jobs == Some(0) {
+        return Err(EvalError::Config {
+            field: "--jobs",
+            value: "0".into(),
+            reason: "must be at least 1 (leave it out to use every core)".into(),
+        });
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        // 0 is rayon's "one thread per core".
+        .num_threads(args.jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| EvalError::Config {
+            field: "--jobs",
+            value: args.jobs.map_or_else(|| "all cores".into(), |j| j.to_string()),
+            reason: format!("cannot start the worker threads: {e}"),
+        })?;
+    let part = shard.unwrap_or(Shard::WHOLE);
+    let all_runs = specs.len() * tracks.len() * cfg.runs;
+    let total = (0..all_runs).filter(|&k| part.contains(k)).count();
+    let done = AtomicUsize::new(0);
     let t0 = Instant::now();
-    let mut progress = |p: RunProgress<'_>| {
-        done += 1;
+    let progress = |p: RunProgress<'_>| {
+        let done = done.fetch_add(1, Ordering::Relaxed) + 1;
         let r = p.run;
         let laps = if r.lap_times_s.is_empty() {
             String::new()
@@ -138,22 +257,31 @@ fn run(args: Args) -> Result<(), EvalError> {
             r.wall_s
         );
     };
-    let report = evaluate(&specs, &tracks, &cfg, &mut progress)?;
-    eprintln!("{total} runs in {:.1} s wall", t0.elapsed().as_secs_f64());
-    print!("{}", table(&report));
-    for w in &report.warnings {
-        println!("warning: {w}");
+    let made = pool.install(|| evaluate_shard(&specs, &tracks, &cfg, part, &progress))?;
+    eprintln!(
+        "{total} runs in {:.1} s wall on {} threads",
+        t0.elapsed().as_secs_f64(),
+        pool.current_num_threads()
+    );
+    if let Some(shard) = shard {
+        let path = args.json.as_ref().expect("invariant: --shard checked to come with --json");
+        write(path, &made.to_json())?;
+        println!(
+            "shard {shard}: {total} of {all_runs} runs written to {}; `tinylidar-eval merge` joins all {} shards",
+            path.display(),
+            shard.count
+        );
+        return Ok(());
     }
-    if let Some(path) = &args.json {
-        std::fs::write(path, to_json(&report)).map_err(|source| EvalError::Write {
-            path: path.clone(),
-            source,
-        })?;
-        eprintln!("wrote {}", path.display());
-    }
+    let report = made.header.report(made.runs.into_iter().map(|(_, r)| r).collect());
+    print_report(&report, args.json.as_deref())?;
     if let Some(dir) = &args.plots {
+        let chosen = |list: &[String], name: &str| list.is_empty() || list.iter().any(|x| x == name);
         let mut n = 0;
         for cell in &report.cells {
+            if !(chosen(&args.plot_policy, &cell.policy) && chosen(&args.plot_track, &cell.track)) {
+                continue;
+            }
             if let Some(t) = tracks.iter().find(|t| t.track.name == cell.track) {
                 n += write_plots(dir, &t.track, cell)?.len();
             }
@@ -161,4 +289,39 @@ fn run(args: Args) -> Result<(), EvalError> {
         eprintln!("wrote {n} plots into {}", dir.display());
     }
     Ok(())
+}
+
+/// The table (and warnings) on stdout, the JSON to `json`.
+fn print_report(report: &Report, json: Option<&Path>) -> Result<(), EvalError> {
+    print!("{}", table(report));
+    for w in &report.warnings {
+        println!("warning: {w}");
+    }
+    if let Some(path) = json {
+        write(path, &to_json(report))?;
+    }
+    Ok(())
+}
+
+fn write(path: &Path, text: &str) -> Result<(), EvalError> {
+    std::fs::write(path, text).map_err(|source| EvalError::Write {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
+
+/// `tinylidar-eval merge`: reads every shard file, merges them, prints and writes the report.
+fn merge_files(paths: &[PathBuf], json: Option<&Path>) -> Result<(), EvalError> {
+    let mut shards = Vec::with_capacity(paths.len());
+    for path in paths {
+        let text = std::fs::read_to_string(path).map_err(|source| EvalError::Read {
+            path: path.clone(),
+            source,
+        })?;
+        shards.push((path.clone(), ShardReport::from_json(path, &text)?));
+    }
+    let report = merge(&shards)?;
+    print_report(&report, json)
 }
