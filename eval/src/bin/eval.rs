@@ -112,7 +112,8 @@ struct Args {
     jobs: Option<usize>,
     /// Make only shard i of n of the runs (1-based: 1/3, 2/3, 3/3) and write it with --json;
     /// `tinylidar-eval merge` joins the shards.
-    #[arg(long)]
+    // Hyphen values reach Shard::parse, whose error says what i/n must be.
+    #[arg(long, allow_hyphen_values = true)]
     shard: Option<String>,
     /// List the models compiled into this binary and exit.
     #[arg(long)]
@@ -147,28 +148,6 @@ fn run(args: Args) -> Result<(), EvalError> {
         seed: args.seed,
     };
     cfg.validate()?;
-    let policies = if args.policies.is_empty() {
-        vec!["expert".to_string()]
-    } else {
-        args.policies
-    };
-    let specs = policies
-        .iter()
-        .map(|p| PolicySpec::parse(p))
-        .collect::<Result<Vec<_>, _>>()?;
-    let track_args = if args.tracks.is_empty() {
-        vec!["gym".into(), "austin".into(), "moscow".into()]
-    } else {
-        args.tracks
-    };
-    let mut tracks = Vec::new();
-    for t in &track_args {
-        tracks.push(load_track(&resolve_track(t, &args.tracks_dir)?)?);
-    }
-    let (_, warnings) = inspect_models(&specs)?;
-    for w in &warnings {
-        eprintln!("warning: {w}");
-    }
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
     if shard.is_some() && args.json.is_none() {
         return Err(EvalError::Config {
@@ -183,6 +162,35 @@ fn run(args: Args) -> Result<(), EvalError> {
             value: args.plots.as_ref().map(|p| p.display().to_string()).unwrap_or_default(),
             reason: "a shard holds only part of each cell's runs; plot unsharded (--plot-policy/--plot-track pick cells)".into(),
         });
+    }
+    if args.jobs == Some(0) {
+        return Err(EvalError::Config {
+            field: "--jobs",
+            value: "0".into(),
+            reason: "must be at least 1 (leave it out to use every core)".into(),
+        });
+    }
+    let policies = if args.policies.is_empty() {
+        vec!["expert".to_string()]
+    } else {
+        args.policies.clone()
+    };
+    let specs = policies
+        .iter()
+        .map(|p| PolicySpec::parse(p))
+        .collect::<Result<Vec<_>, _>>()?;
+    let track_args = if args.tracks.is_empty() {
+        vec!["gym".into(), "austin".into(), "moscow".into()]
+    } else {
+        args.tracks.clone()
+    };
+    let mut tracks = Vec::new();
+    for t in &track_args {
+        tracks.push(load_track(&resolve_track(t, &args.tracks_dir)?)?);
+    }
+    let (_, warnings) = inspect_models(&specs)?;
+    for w in &warnings {
+        eprintln!("warning: {w}");
     }
     if args.plots.is_none() && !(args.plot_policy.is_empty() && args.plot_track.is_empty()) {
         return Err(EvalError::Config {
@@ -209,13 +217,6 @@ fn run(args: Args) -> Result<(), EvalError> {
                 reason: format!("is not one of the tracks: {}", names.join(", ")),
             });
         }
-    }
-    if args.jobs == Some(0) {
-        return Err(EvalError::Config {
-            field: "--jobs",
-            value: "0".into(),
-            reason: "must be at least 1 (leave it out to use every core)".into(),
-        });
     }
     let pool = rayon::ThreadPoolBuilder::new()
         // 0 is rayon's "one thread per core".
@@ -259,7 +260,7 @@ fn run(args: Args) -> Result<(), EvalError> {
     };
     let made = pool.install(|| evaluate_shard(&specs, &tracks, &cfg, part, &progress))?;
     eprintln!(
-        "{total} runs in {:.1} s wall on {} threads",
+        "{total} runs in {:.1} s wall on {} thread(s)",
         t0.elapsed().as_secs_f64(),
         pool.current_num_threads()
     );
