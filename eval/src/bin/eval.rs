@@ -29,8 +29,13 @@
 //! ```text
 //! tinylidar-eval --policy int8:tinylidarnet_s --track gym --runs 10 --shard 1/2 --json s1.json
 //! tinylidar-eval --policy int8:tinylidarnet_s --track gym --runs 10 --shard 2/2 --json s2.json
-//! tinylidar-eval merge s1.json s2.json --json eval.json
+//! tinylidar-eval merge s1.json s2.json --json eval.json   # the report, as without --shard
 //! ```
+//!
+//! The JSON reports of a sharded and an unsharded run differ only in the per-run `wall_s`
+//! (wall-clock seconds). A shard file stores its floats as decimal strings so that they read back
+//! exactly; its `fingerprint`s (FNV-1a of the map, of the ONNX file, or of a compiled module's
+//! outputs on fixed probe scans) make the merge refuse shards from other maps or model weights.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
