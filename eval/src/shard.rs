@@ -632,7 +632,13 @@ pub fn merge(shards: &[(PathBuf, ShardReport)]) -> Result<Report, EvalError> {
     let mut runs: Vec<Option<RunResult>> = vec![None; total];
     for (path, s) in shards {
         for (k, r) in &s.runs {
-            if runs[*k].replace(r.clone()).is_some() {
+            let Some(slot) = runs.get_mut(*k) else {
+                return Err(EvalError::Merge {
+                    path: path.clone(),
+                    reason: format!("run {k} is beyond the evaluation's {total} runs"),
+                });
+            };
+            if slot.replace(r.clone()).is_some() {
                 return Err(EvalError::Merge {
                     path: path.clone(),
                     reason: format!("run {k} is given twice"),

@@ -145,6 +145,8 @@ fn merge_rejects_shards_of_different_evaluations_naming_the_file() {
     ok(&dir, &with(CHEAP, &["--shard", "2/2", "--json", "seed1.json", "--seed", "1"]));
     ok(&dir, &with(CHEAP, &["--shard", "2/2", "--json", "noise.json", "--noise-m", "0.02"]));
     ok(&dir, &with(CHEAP, &["--shard", "2/2", "--json", "laps.json", "--laps", "2"]));
+    ok(&dir, &["--policy", "expert", "--track", "gym", "--runs", "3", "--timeout-s", "2", "--shard", "2/2", "--json", "runs.json"]);
+    ok(&dir, &["--policy", "expert", "--track", "gym", "--runs", "2", "--timeout-s", "2.5", "--shard", "2/2", "--json", "timeout.json"]);
     ok(&dir, &with(CHEAP, &["--shard", "2/3", "--json", "thirds.json"]));
     ok(&dir, &["--policy", "int8:tinylidarnet_s", "--track", "gym", "--runs", "2", "--timeout-s", "2", "--shard", "2/2", "--json", "model.json"]);
     // The two halves merge.
@@ -161,8 +163,10 @@ fn merge_rejects_shards_of_different_evaluations_naming_the_file() {
     std::fs::write(dir.join("other-map.json"), a2.replace(&track_fp, "fedcba9876543210")).unwrap();
     std::fs::write(dir.join("garbage.json"), "{\"format\": 1}").unwrap();
 
-    let cases: [(&[&str], &str, &str); 10] = [
+    let cases: [(&[&str], &str, &str); 12] = [
         (&["a1.json", "seed1.json"], "seed1.json", "settings.seed"),
+        (&["a1.json", "runs.json"], "runs.json", "settings.runs"),
+        (&["a1.json", "timeout.json"], "timeout.json", "settings.timeout_s"),
         (&["a1.json", "noise.json"], "noise.json", "settings.noise_sigma_m"),
         (&["a1.json", "laps.json"], "laps.json", "settings.laps"),
         (&["a1.json", "model.json"], "model.json", "policies"),
