@@ -234,3 +234,26 @@ fn plots_are_written_only_where_asked() {
     let stderr = fails(&dir, &with(&two, &["--plots", "p", "--shard", "1/2", "--json", "s.json"]));
     assert!(stderr.contains("--plots"), "{stderr}");
 }
+
+/// The library's report, trajectories included (they are not in the JSON but make the plots), is
+/// the same on one thread and on two, apart from the wall-clock seconds.
+#[test]
+fn evaluate_gives_the_same_report_and_trajectories_on_one_thread_or_two() {
+    use tinylidar_eval::run::{load_track, resolve_track, EvalConfig};
+    use tinylidar_eval::{evaluate, PolicySpec};
+
+    let tracks_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/tracks");
+    let gym = load_track(&resolve_track("gym", &tracks_dir).unwrap()).unwrap();
+    let specs = [PolicySpec::parse("expert").unwrap(), PolicySpec::parse("int8:tinylidarnet_s").unwrap()];
+    let cfg = EvalConfig { runs: 3, timeout_s: 8.0, seed: 21, ..EvalConfig::default() };
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let mut report = pool.install(|| evaluate(&specs, std::slice::from_ref(&gym), &cfg, &|_| {})).unwrap();
+        for run in report.cells.iter_mut().flat_map(|c| c.runs.iter_mut()) {
+            assert!(run.trace.len() > 100, "8 s at 40 Hz");
+            run.wall_s = 0.0;
+        }
+        report
+    };
+    assert_eq!(on(1), on(2));
+}
