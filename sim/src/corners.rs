@@ -118,8 +118,8 @@ pub fn corners(centerline: &Centerline, cfg: &CornerConfig) -> Vec<Corner> {
         runs.push((start, i));
     }
     let mut found: Vec<Corner> = Vec::new();
-    let mut previous_end = None;
-    let mut kept_ends = Vec::new();
+    // The runs kept as corners, [start, end) as in `runs`.
+    let mut kept: Vec<(usize, usize)> = Vec::new();
     for &(start, end) in &runs {
         let at = |k: usize| (first_straight + k) % n;
         let angle: f64 = (start..end).map(|k| turn[at(k)]).sum();
@@ -132,20 +132,13 @@ pub fn corners(centerline: &Centerline, cfg: &CornerConfig) -> Vec<Corner> {
             length_m: (end - start) as f64 * step,
             angle_rad: angle,
             min_radius_m: 1.0 / tightest,
-            straight_before_m: previous_end.map_or(0.0, |e: usize| (start - e) as f64 * step),
+            straight_before_m: kept.last().map_or(0.0, |&(_, e)| (start - e) as f64 * step),
         });
-        previous_end = Some(end);
-        kept_ends.push(end);
+        kept.push((start, end));
     }
     // The first corner's approach is the end of the lap: from the last corner round to it.
-    if let (Some(first), Some(&last_end)) = (found.first_mut(), kept_ends.last()) {
-        let first_start = runs.iter().find(|&&(s, e)| {
-            let angle: f64 = (s..e).map(|k| turn[(first_straight + k) % n]).sum();
-            angle.abs().to_degrees() >= cfg.min_angle_deg
-        });
-        if let Some(&(s, _)) = first_start {
-            first.straight_before_m = (s + n - last_end) as f64 * step;
-        }
+    if let (Some(first), Some(&(first_start, _)), Some(&(_, last_end))) = (found.first_mut(), kept.first(), kept.last()) {
+        first.straight_before_m = (first_start + n - last_end) as f64 * step;
     }
     found
 }
