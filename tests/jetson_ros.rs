@@ -7,9 +7,10 @@
 //! AckermannDriveStamped_`): nothing of the node's ros2-client/RustDDS stack is on its side. It
 //! publishes scans with sensor-data QoS (best effort) at a fixed rate and records every command.
 //!
-//! - 40 Hz: the first 200 recorded scans (models/data/recorded_scans.mcap). Every scan gets exactly one
-//!   command, in order, bit for bit the host int8 result: the workspace's own build of the same
-//!   generated module (`tinylidar::models::tinylidarnet_l_int8`) on the scans as the compiler preprocesses them
+//! - 40 Hz: 10,000 scans (the recorded scans of models/data/recorded_scans.mcap, cycled), 250 s at
+//!   the sensor's rate. Every scan gets exactly one command, in order, bit for bit the host int8
+//!   result: the workspace's own build of the same generated module
+//!   (`tinylidar::models::tinylidarnet_l_int8`) on the scans as the compiler preprocesses them
 //!   (`check::model_inputs`, the runtime's steps), outputs through the runtime's CommandMapper
 //!   with the module's maps, as tests/targets.rs computes it. Then the scans stop: the node's
 //!   fail-safe publishes neutral commands, none earlier than the scan timeout.
@@ -427,13 +428,14 @@ fn report(name: &str, sent: &[Sent], outcome: &Outcome, fail_safe: usize) {
     eprintln!("{}", outcome.status_lines());
 }
 
-/// The 40 Hz run: the first scans of the recording (all of them go through the 400 Hz run).
-const SCANS_AT_40_HZ: usize = 200;
+/// The 40 Hz run, the Hokuyo's own rate: as many scans as the 400 Hz run, over 250 s (the recording,
+/// cycled).
+const SCANS_AT_40_HZ: usize = 10_000;
 
 #[test]
-fn recorded_scans_at_40_hz_get_the_host_commands_then_the_fail_safe() {
+fn ten_thousand_scans_at_40_hz_get_the_host_commands_then_the_fail_safe() {
     let sent = cycled(SCANS_AT_40_HZ);
-    let outcome = session("40hz", &sent, sent.len(), 40.0);
+    let outcome = session("40hz", &sent, recording().scans.len(), 40.0);
     let fail_safe = check("40 Hz", &sent, &outcome);
     report("40 Hz", &sent, &outcome, fail_safe);
 }
