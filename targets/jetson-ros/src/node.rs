@@ -1,8 +1,9 @@
-//! The node's loop, the same for every transport: scans in from a channel, commands out through a
-//! [`DriveSink`], the fail-safe and the status line.
+//! The node's loop, the same for every transport: scans in from a [`ScanSource`], commands out
+//! through a [`DriveSink`], the fail-safe and the status line.
 //!
-//! A transport is a receiving thread (or task) that sends each scan as an [`Arrival`] into the
-//! channel the moment it has it, and a [`DriveSink`] that publishes. The loop takes scans in
+//! A transport is a [`ScanSource`] that hands over each scan as an [`Arrival`] (ROS 2: the
+//! subscription itself, read on the loop's thread; ROS 1: a channel fed by a receiving task), and
+//! a [`DriveSink`] that publishes. The loop takes scans in
 //! arrival order. When it falls behind, at most `queue_depth` scans wait: older ones are dropped
 //! and counted, so the newest scan always wins. Once no valid scan has arrived for the scan
 //! timeout, it publishes neutral commands (steering 0, speed 0) every `fail_safe_period`.
@@ -27,6 +28,29 @@ pub struct Arrival {
     pub received: Instant,
 }
 
+/// Where scans come from: the transport's side of the loop.
+pub trait ScanSource {
+    /// Waits at most `timeout` for a scan, then moves every scan that has arrived into `queue`,
+    /// oldest first. False once the transport has closed: no scan will come again.
+    fn wait(&mut self, timeout: Duration, queue: &mut VecDeque<Arrival>) -> bool;
+}
+
+/// A transport whose receiving thread or task sends each scan into a channel (ROS 1's).
+impl ScanSource for Receiver<Arrival> {
+    fn wait(&mut self, timeout: Duration, queue: &mut VecDeque<Arrival>) -> bool {
+        let open = match self.recv_timeout(timeout) {
+            Ok(arrival) => {
+                queue.push_back(arrival);
+                true
+            }
+            Err(RecvTimeoutError::Timeout) => true,
+            Err(RecvTimeoutError::Disconnected) => false,
+        };
+        queue.extend(self.try_iter());
+        open
+    }
+}
+
 /// Where commands go.
 pub trait DriveSink {
     fn publish(&mut self, drive: &AckermannDriveStamped) -> Result<(), String>;
@@ -37,7 +61,7 @@ pub trait DriveSink {
 const IDLE_WAKEUP: Duration = Duration::from_millis(50);
 
 /// Runs until `stop` is set or the transport closes the channel; returns the whole run's counts.
-pub fn run(mut driver: Driver, params: &Params, scans: &Receiver<Arrival>, sink: &mut dyn DriveSink, stop: &AtomicBool) -> Window {
+pub fn run(mut driver: Driver, params: &Params, scans: &mut dyn ScanSource, sink: &mut dyn DriveSink, stop: &AtomicBool) -> Window {
     let start = Instant::now();
     let micros = |at: Instant| u64::try_from(at.saturating_duration_since(start).as_micros()).unwrap_or(u64::MAX);
     let mut queue: VecDeque<Arrival> = VecDeque::with_capacity(params.queue_depth + 1);
@@ -51,12 +75,7 @@ pub fn run(mut driver: Driver, params: &Params, scans: &Receiver<Arrival>, sink:
     while channel_open && !stop.load(Ordering::Relaxed) {
         let now = Instant::now();
         let wait = IDLE_WAKEUP.min(next_fail_safe.saturating_duration_since(now)).min((window_start + params.log_period).saturating_duration_since(now));
-        match scans.recv_timeout(wait) {
-            Ok(arrival) => queue.push_back(arrival),
-            Err(RecvTimeoutError::Timeout) => {}
-            Err(RecvTimeoutError::Disconnected) => channel_open = false,
-        }
-        queue.extend(scans.try_iter());
+        channel_open = scans.wait(wait, &mut queue);
         while queue.len() > params.queue_depth {
             queue.pop_front();
             window.counters.received += 1;
@@ -194,7 +213,7 @@ mod tests {
     fn every_scan_queued_within_the_depth_is_answered_in_order_then_the_fail_safe_runs() {
         let params = Overrides { scan_timeout_ms: Some(20), fail_safe_period_ms: Some(5), ..Overrides::default() }.resolve().unwrap();
         let driver = Driver::new(params.commands).unwrap();
-        let (tx, rx) = mpsc::channel();
+        let (tx, mut rx) = mpsc::channel();
         for sec in 1..=params.queue_depth as i32 {
             tx.send(scan(sec, sec as f32)).unwrap();
         }
@@ -206,7 +225,7 @@ mod tests {
             drop(tx);
         });
         // Five scans queued, depth four: the oldest is dropped, the NaN scan is rejected.
-        let total = run(driver, &params, &rx, &mut sink, &stop);
+        let total = run(driver, &params, &mut rx, &mut sink, &stop);
         stopper.join().unwrap();
         let stamps: Vec<i32> = sink.0.iter().take_while(|d| d.header.stamp.sec < 1_000).map(|d| d.header.stamp.sec).collect();
         assert_eq!(stamps, (2..=params.queue_depth as i32).collect::<Vec<_>>());

@@ -182,11 +182,11 @@ pub fn run(params: &Params, driver: Driver, master_uri: Option<String>) -> Resul
     })?;
     eprintln!("tinylidar-ros: ROS 1 node {node_name} registered with {master_uri}");
 
-    let (arrivals, scans) = mpsc::channel();
+    let (arrivals, mut scans) = mpsc::channel();
     let receiver = runtime.spawn(receive(subscriber, arrivals));
     let stop = AtomicBool::new(false);
     let mut sink = Ros1Sink { publisher, runtime: runtime.handle().clone(), seq: 0 };
-    let total = node::run(driver, params, &scans, &mut sink, &stop);
+    let total = node::run(driver, params, &mut scans, &mut sink, &stop);
     drop(scans);
     receiver.abort();
     drop(handle);

@@ -1,8 +1,8 @@
 //! The ROS 2 transport: ros2-client over RustDDS, interoperable with rclcpp/rclpy nodes on the
 //! standard DDS wire (`rt/<topic>`, `<package>::msg::dds_::<Name>_` types), Humble and later.
 
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc;
+use std::collections::VecDeque;
+use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use mio::{Events, Poll, PollOpt, Ready, Token};
@@ -12,7 +12,7 @@ use rustdds::{QosPolicies, QosPolicyBuilder};
 
 use crate::driver::Driver;
 use crate::msgs::{type_name, AckermannDriveStamped, LaserScan};
-use crate::node::{self, Arrival, DriveSink};
+use crate::node::{self, Arrival, DriveSink, ScanSource};
 use crate::params::Params;
 use crate::stats::Window;
 
@@ -35,7 +35,7 @@ pub fn command_qos() -> QosPolicies {
         .build()
 }
 
-/// How often the receiving thread looks up from its subscription to see whether the node is gone.
+/// How often [`take_each`] looks up from its subscription to ask whether to go on.
 const RECEIVE_WAKEUP: Duration = Duration::from_millis(100);
 
 /// A topic name as ros2-client wants it: `/scan` or `scan` -> namespace `/`, base `scan`;
@@ -62,22 +62,56 @@ pub fn run(params: &Params, driver: Driver, domain_id: u16, stop: &AtomicBool) -
     let subscription = ros_node.create_subscription::<LaserScan>(&scan_topic, None).map_err(|e| format!("subscribing to {}: {e:?}", params.scan_topic))?;
     let publisher = ros_node.create_publisher::<AckermannDriveStamped>(&drive_topic, None).map_err(|e| format!("publishing on {}: {e:?}", params.drive_topic))?;
 
-    let (arrivals, scans) = mpsc::channel();
-    let total = std::thread::scope(|scope| {
-        let receiver = std::thread::Builder::new().name("ros2-scans".into()).spawn_scoped(scope, || receive(&subscription, &arrivals, stop))?;
-        let total = node::run(driver, params, &scans, &mut Ros2Sink(publisher), stop);
-        // The receiving thread sees `stop` at its next wakeup.
-        stop.store(true, Ordering::Relaxed);
-        receiver.join().map_err(|_| "the scan receiving thread panicked")??;
-        Ok::<_, Box<dyn std::error::Error>>(total)
-    })?;
+    let mut scans = Ros2Scans::new(&subscription)?;
+    let total = node::run(driver, params, &mut scans, &mut Ros2Sink(publisher), stop);
+    if let Some(error) = scans.error {
+        return Err(error.into());
+    }
     eprintln!("tinylidar-ros: stopped: {} commands, {} dropped, {} rejected", total.counters.commanded, total.counters.dropped, total.counters.rejected);
     Ok(total)
 }
 
-/// Takes every scan as it arrives and hands it to the node loop, until `stop`.
-fn receive(subscription: &Subscription<LaserScan>, arrivals: &mpsc::Sender<Arrival>, stop: &AtomicBool) -> Result<(), String> {
-    take_each(subscription, "scan", &|| !stop.load(Ordering::Relaxed), |scan| arrivals.send(Arrival { scan, received: Instant::now() }).is_ok())
+/// The scan subscription, read by the node's loop itself: a scan is taken on the thread that
+/// answers it. A receiving thread that handed scans over a channel put one more wakeup of a
+/// sleeping thread between arrival and command: without it, the node's p50 fell from 0.27-0.31 ms
+/// to 0.23-0.28 ms (`tinylidar-ros latency`, L int8, 40 and 400 Hz, on a 2-core VM).
+struct Ros2Scans<'a> {
+    subscription: &'a Subscription<LaserScan>,
+    poll: Poll,
+    events: Events,
+    last_error_log: Option<Instant>,
+    /// Why the subscription can no longer be read; the loop then stops.
+    error: Option<String>,
+}
+
+impl<'a> Ros2Scans<'a> {
+    fn new(subscription: &'a Subscription<LaserScan>) -> Result<Self, String> {
+        let poll = Poll::new().map_err(|e| format!("mio: {e}"))?;
+        poll.register(subscription, Token(0), Ready::readable(), PollOpt::edge()).map_err(|e| format!("mio: {e}"))?;
+        Ok(Ros2Scans { subscription, poll, events: Events::with_capacity(4), last_error_log: None, error: None })
+    }
+}
+
+impl ScanSource for Ros2Scans<'_> {
+    fn wait(&mut self, timeout: Duration, queue: &mut VecDeque<Arrival>) -> bool {
+        if let Err(error) = self.poll.poll(&mut self.events, Some(timeout)) {
+            self.error = Some(format!("waiting for scans (mio): {error}"));
+            return false;
+        }
+        // Edge-triggered: take everything there is.
+        loop {
+            match self.subscription.take() {
+                Ok(Some((scan, _info))) => queue.push_back(Arrival { scan, received: Instant::now() }),
+                Ok(None) => return true,
+                Err(error) => {
+                    if self.last_error_log.is_none_or(|at| at.elapsed() >= Duration::from_secs(1)) {
+                        eprintln!("tinylidar-ros: a message on the scan topic was dropped: {error}");
+                        self.last_error_log = Some(Instant::now());
+                    }
+                }
+            }
+        }
+    }
 }
 
 /// Calls `handle` with every message of `subscription` as it arrives, until `handle` returns
