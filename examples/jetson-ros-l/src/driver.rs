@@ -158,6 +158,48 @@ mod tests {
         assert_eq!(d.watchdog(0), Err(FailSafe::NoScanYet));
     }
 
+    /// A wall pattern around the car: about 1 to 9 m, 8 waves over the circle (steep enough that a
+    /// model beam read one sensor beam off would be 0.1 m or more away).
+    fn room(angle_rad: f32) -> f32 {
+        5.0 + 4.0 * (8.0 * angle_rad).sin()
+    }
+
+    /// The room as seen by a sensor of `beams` beams from the model's first angle, `increment_rad` apart.
+    fn sensor_scan(beams: usize, increment_rad: f32) -> LaserScan {
+        LaserScan {
+            angle_min: model::SCAN_ANGLE_MIN_RAD,
+            angle_increment: increment_rad,
+            range_min: 0.02,
+            range_max: 30.0,
+            ranges: (0..beams).map(|i| room(model::SCAN_ANGLE_MIN_RAD + i as f32 * increment_rad)).collect(),
+            ..LaserScan::default()
+        }
+    }
+
+    /// An 811-beam sensor (270 deg in 1/3 deg steps) and a 1080-beam one (the model's layout
+    /// without its last beam) both drive the 1081-input model: every model beam gets the room's
+    /// range at its own angle (to within 2 mm: linear interpolation between 1/3 deg beams cuts
+    /// the curve's peaks by up to 1.1 mm), the beam beyond the 1080-beam sensor's view gets the
+    /// model's range limit ("nothing seen"), and the command is the model's on that input.
+    #[test]
+    fn other_beam_counts_are_resampled_onto_the_models_angles() {
+        let field_of_view = (model::SCAN_BEAMS - 1) as f32 * model::SCAN_ANGLE_INCREMENT_RAD;
+        let sensors = [("811 beams", 811, field_of_view / 810.0), ("1080 beams", 1080, model::SCAN_ANGLE_INCREMENT_RAD)];
+        for (name, beams, increment) in sensors {
+            let mut d = driver();
+            let decision = d.decide(&sensor_scan(beams, increment), 0).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let seen_to = model::SCAN_ANGLE_MIN_RAD + (beams - 1) as f32 * increment;
+            for (j, &input) in d.input.iter().enumerate() {
+                let angle = model::SCAN_ANGLE_MIN_RAD + j as f32 * model::SCAN_ANGLE_INCREMENT_RAD;
+                let range = input / model::INPUT_SCALE;
+                let expected = if angle <= seen_to + 1e-4 { room(angle).min(model::SCAN_RANGE_MAX_M) } else { model::SCAN_RANGE_MAX_M };
+                assert!((range - expected).abs() < 2e-3, "{name}: model beam {j} at {angle} rad reads {range} m, the room is {expected} m there");
+            }
+            let mut scratch = model::Scratch::new();
+            assert_eq!(decision.outputs.map(f32::to_bits), model::predict(&d.input, &mut scratch).map(f32::to_bits), "{name}");
+        }
+    }
+
     #[test]
     fn ranges_beyond_the_sensors_range_max_count_as_range_max() {
         let mut near_sensor = scan(50.0);
