@@ -9,6 +9,7 @@
 //! of every track. Only the centerlines are read: comparing against the evaluation tracks measures
 //! the training data, it does not train on them.
 
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -48,6 +49,14 @@ fn labels(edges: &[f64]) -> Vec<String> {
         .collect()
 }
 
+/// Appends one formatted line to a report string.
+macro_rules! say {
+    ($out:expr, $($arg:tt)*) => {{
+        $out.push_str(&format!($($arg)*));
+        $out.push('\n');
+    }};
+}
+
 fn row(name: &str, counts: &[usize], total: usize) -> String {
     let cells: Vec<String> = counts
         .iter()
@@ -56,16 +65,19 @@ fn row(name: &str, counts: &[usize], total: usize) -> String {
     format!("{name:<28}{}{total:>8}", cells.join(""))
 }
 
-fn run(args: &Args) -> Result<(), String> {
+/// The whole report, written at once by `main` (so a closed pipe is one error to handle there).
+fn run(args: &Args) -> Result<String, String> {
     let cfg = CornerConfig::default();
+    let mut out = String::new();
     let mut groups: Vec<(String, Coverage)> = vec![(format!("training set ({} tracks)", args.training.len()), Coverage::default())];
-    let analyse = |dir: &PathBuf| -> Result<Coverage, String> {
+    let analyse = |dir: &PathBuf, out: &mut String| -> Result<Coverage, String> {
         let track = Track::load_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         let found = corners(&track.centerline, &cfg);
         if args.list_corners {
-            println!("{} ({:.0} m, {} corners):", track.name, track.centerline.length_m(), found.len());
+            say!(out, "{} ({:.0} m, {} corners):", track.name, track.centerline.length_m(), found.len());
             for c in &found {
-                println!(
+                say!(
+                    out,
                     "  at {:7.1} m: {:+6.0} deg, radius {:5.1} m, {:5.1} m long, after {:5.1} m",
                     c.start_s_m,
                     c.angle_rad.to_degrees(),
@@ -80,7 +92,7 @@ fn run(args: &Args) -> Result<(), String> {
         Ok(coverage)
     };
     for dir in &args.training {
-        let one = analyse(dir)?;
+        let one = analyse(dir, &mut out)?;
         let total = &mut groups[0].1;
         for (t, o) in total.by_angle.iter_mut().zip(one.by_angle) {
             *t += o;
@@ -93,9 +105,11 @@ fn run(args: &Args) -> Result<(), String> {
     }
     for dir in &args.compare {
         let name = dir.file_name().map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into_owned());
-        groups.push((name, analyse(dir)?));
+        let coverage = analyse(dir, &mut out)?;
+        groups.push((name, coverage));
     }
-    println!(
+    say!(
+        out,
         "Corners: heading change of at least {} deg where the radius is below {} m (curvature over {} m).",
         cfg.min_angle_deg, cfg.corner_radius_m, cfg.window_m
     );
@@ -103,19 +117,19 @@ fn run(args: &Args) -> Result<(), String> {
         let cells: Vec<String> = labels(edges).iter().map(|l| format!("{l:>10}")).collect();
         format!("{title:<28}{}{:>8}", cells.join(""), "total")
     };
-    println!("\n{}", header("by heading change, deg", &ANGLE_BINS_DEG));
+    say!(out, "\n{}", header("by heading change, deg", &ANGLE_BINS_DEG));
     for (name, c) in &groups {
-        println!("{}", row(name, &c.by_angle, c.corners));
+        say!(out, "{}", row(name, &c.by_angle, c.corners));
     }
-    println!("\n{}", header("by tightest radius, m", &RADIUS_BINS_M));
+    say!(out, "\n{}", header("by tightest radius, m", &RADIUS_BINS_M));
     for (name, c) in &groups {
-        println!("{}", row(name, &c.by_radius, c.corners));
+        say!(out, "{}", row(name, &c.by_radius, c.corners));
     }
-    println!("\nhairpins of {HAIRPIN_DEG} deg or more after {LONG_STRAIGHT_M} m or more of straight:");
+    say!(out, "\nhairpins of {HAIRPIN_DEG} deg or more after {LONG_STRAIGHT_M} m or more of straight:");
     for (name, c) in &groups {
-        println!("{name:<28}{:>4}", c.hairpins_after_straights);
+        say!(out, "{name:<28}{:>4}", c.hairpins_after_straights);
     }
-    Ok(())
+    Ok(out)
 }
 
 fn main() -> ExitCode {
@@ -127,7 +141,14 @@ fn main() -> ExitCode {
         }
     };
     match run(&args) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(report) => match std::io::stdout().lock().write_all(report.as_bytes()) {
+            // `track-coverage ... | head`: the reader has what it wanted.
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                eprintln!("track-coverage: writing the report: {e}");
+                ExitCode::FAILURE
+            }
+            _ => ExitCode::SUCCESS,
+        },
         Err(e) => {
             eprintln!("track-coverage: {e}");
             ExitCode::FAILURE
