@@ -240,16 +240,29 @@ struct Outcome {
     node_alive: bool,
 }
 
+/// What the node's status lines count: scans dropped from its queue, scans published but never
+/// taken from DDS (gaps in the peer's sequence numbers), scans rejected.
+#[derive(Debug, Default, Clone, Copy)]
+struct NodeCounts {
+    dropped: u64,
+    missed: u64,
+    rejected: u64,
+}
+
 impl Outcome {
-    /// The node's status lines, summed: (dropped, rejected).
-    fn node_counts(&self) -> (u64, u64) {
+    /// The node's status lines, summed.
+    fn node_counts(&self) -> NodeCounts {
         let count = |line: &str, key: &str| -> u64 {
             let at = line.find(key).unwrap_or_else(|| panic!("no `{key}` in the status line {line}")) + key.len();
             line[at..].split(|c: char| !c.is_ascii_digit()).next().and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("a count after `{key}` in {line}"))
         };
         let lines: Vec<&str> = self.node_stderr.lines().filter(|l| l.contains(" Hz, latency")).collect();
         assert!(!lines.is_empty(), "the node printed no status line:\n{}", self.node_stderr);
-        lines.iter().fold((0, 0), |(d, r), l| (d + count(l, "dropped "), r + count(l, "rejected ")))
+        lines.iter().fold(NodeCounts::default(), |sum, l| NodeCounts {
+            dropped: sum.dropped + count(l, "dropped "),
+            missed: sum.missed + count(l, "missed "),
+            rejected: sum.rejected + count(l, "rejected "),
+        })
     }
 
     fn status_lines(&self) -> String {
@@ -364,8 +377,8 @@ fn check(name: &str, sent: &[Sent], outcome: &Outcome) -> usize {
         panic!("{name}: scan {} answered after scan {}: out of order or twice", w[1], w[0]);
     }
     let want = sent.iter().filter(|s| s.expected.is_some()).count();
-    let (dropped, rejected) = outcome.node_counts();
-    check_drops(name, want - answered.len(), dropped, outcome);
+    let NodeCounts { dropped, missed, rejected } = outcome.node_counts();
+    check_drops(name, want - answered.len(), dropped, missed, outcome);
     let refused = sent.iter().filter(|s| s.expected.is_none()).count() as u64;
     if outcome.summary["send_stalls"].as_u64() == Some(0) {
         assert_eq!(rejected, refused, "{name}: every scan the host refuses, and only those, is counted as rejected");
@@ -389,24 +402,31 @@ fn check(name: &str, sent: &[Sent], outcome: &Outcome) -> usize {
     fail_safe_after.len()
 }
 
-/// `missing` answered scans got no command and the node counted `dropped` scans taken off its
-/// queue (it keeps `queue_depth` waiting; the newest wins).
+/// `missing` answered scans got no command; the node counted `dropped` scans taken off its queue
+/// (it keeps `queue_depth` waiting; the newest wins) and `missed` scans that DDS never handed it
+/// (gaps in the peer's sequence numbers).
 ///
-/// While the peer keeps its schedule the node must keep up: nothing dropped, nothing missing.
+/// While the peer keeps its schedule the node must keep up: nothing dropped, missed or missing.
 /// If the machine was too busy for the peer to keep the rate (its `send_stalls`: a write more than
 /// two periods late; it then moves its schedule rather than send a burst), it was too busy for the
-/// node as well, and a drop is the queue doing its job: allowed, said loudly, and every dropped
-/// scan must be a missing one.
-fn check_drops(name: &str, missing: usize, dropped: u64, outcome: &Outcome) {
+/// node as well, and a drop is the queue doing its job: allowed, said loudly, and every dropped or
+/// missed scan must be a missing one.
+fn check_drops(name: &str, missing: usize, dropped: u64, missed: u64, outcome: &Outcome) {
     let stalls = outcome.summary["send_stalls"].as_u64().expect("summary");
     if stalls == 0 {
-        assert_eq!((missing, dropped), (0, 0), "{name}: scans without a command / dropped by the node at a steady rate:\n{}", outcome.status_lines());
+        assert_eq!(
+            (missing, dropped, missed),
+            (0, 0, 0),
+            "{name}: scans without a command / dropped by the node / missed before it, at a steady rate:\n{}",
+            outcome.status_lines()
+        );
     } else {
-        assert!(dropped as usize <= missing, "{name}: the node counted {dropped} drops but only {missing} scans got no command");
+        let counted = (dropped + missed) as usize;
+        assert!(counted <= missing, "{name}: the node counted {dropped} drops and {missed} missed scans but only {missing} scans got no command");
         if missing > 0 {
             eprintln!(
-                "{name}: WARNING: the machine was overloaded ({stalls} send stalls): {missing} scan(s) got no command, {dropped} of them dropped by the node's queue, {} lost on the way; the zero-drop check needs an unloaded machine",
-                missing - dropped as usize
+                "{name}: WARNING: the machine was overloaded ({stalls} send stalls): {missing} scan(s) got no command, {dropped} of them dropped by the node's queue, {missed} never handed to it by DDS, {} lost on the way back; the zero-drop check needs an unloaded machine",
+                missing - counted
             );
         }
     }
@@ -414,9 +434,9 @@ fn check_drops(name: &str, missing: usize, dropped: u64, outcome: &Outcome) {
 
 fn report(name: &str, sent: &[Sent], outcome: &Outcome, fail_safe: usize) {
     let s = &outcome.summary;
-    let (dropped, rejected) = outcome.node_counts();
+    let NodeCounts { dropped, missed, rejected } = outcome.node_counts();
     eprintln!(
-        "{name}: {} scans at {} Hz (discovery {:.1} s, sending {:.1} s, worst send lateness {:.1} ms, {} stalls), {} commands, {fail_safe} fail-safe after; node: dropped {dropped}, rejected {rejected}",
+        "{name}: {} scans at {} Hz (discovery {:.1} s, sending {:.1} s, worst send lateness {:.1} ms, {} stalls), {} commands, {fail_safe} fail-safe after; node: dropped {dropped}, missed {missed}, rejected {rejected}",
         sent.len(),
         s["rate_hz"],
         s["discovery_s"].as_f64().unwrap_or(f64::NAN),

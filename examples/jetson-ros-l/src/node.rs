@@ -33,6 +33,12 @@ pub trait ScanSource {
     /// Waits at most `timeout` for a scan, then moves every scan that has arrived into `queue`,
     /// oldest first. False once the transport has closed: no scan will come again.
     fn wait(&mut self, timeout: Duration, queue: &mut VecDeque<Arrival>) -> bool;
+
+    /// Scans that were published but never arrived, since the last call; `None` if the transport
+    /// cannot tell.
+    fn take_missed(&mut self) -> Option<u64> {
+        None
+    }
 }
 
 /// A transport whose receiving thread or task sends each scan into a channel (ROS 1's).
@@ -76,6 +82,9 @@ pub fn run(mut driver: Driver, params: &Params, scans: &mut dyn ScanSource, sink
         let now = Instant::now();
         let wait = IDLE_WAKEUP.min(next_fail_safe.saturating_duration_since(now)).min((window_start + params.log_period).saturating_duration_since(now));
         channel_open = scans.wait(wait, &mut queue);
+        if let Some(missed) = scans.take_missed() {
+            *window.counters.missed.get_or_insert(0) += missed;
+        }
         while queue.len() > params.queue_depth {
             queue.pop_front();
             window.counters.received += 1;
@@ -157,6 +166,9 @@ impl Window {
         c.dropped += o.dropped;
         c.fail_safe += o.fail_safe;
         c.publish_errors += o.publish_errors;
+        if let Some(missed) = o.missed {
+            *c.missed.get_or_insert(0) += missed;
+        }
         self.latency.append(&mut other.latency);
         self.inference.append(&mut other.inference);
         if other.last_rejection.is_some() {

@@ -1,14 +1,15 @@
 //! The ROS 2 transport: ros2-client over RustDDS, interoperable with rclcpp/rclpy nodes on the
 //! standard DDS wire (`rt/<topic>`, `<package>::msg::dds_::<Name>_` types), Humble and later.
 
-use std::collections::VecDeque;
+use std::collections::{HashMap, VecDeque};
+use std::hash::Hash;
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use mio::{Events, Poll, PollOpt, Ready, Token};
 use ros2_client::{Context, ContextOptions, MessageTypeName, Name, NodeName, NodeOptions, Publisher, Subscription};
 use rustdds::policy::{Durability, History, Reliability};
-use rustdds::{QosPolicies, QosPolicyBuilder};
+use rustdds::{QosPolicies, QosPolicyBuilder, GUID};
 
 use crate::driver::Driver;
 use crate::msgs::{type_name, AckermannDriveStamped, LaserScan};
@@ -67,7 +68,13 @@ pub fn run(params: &Params, driver: Driver, domain_id: u16, stop: &AtomicBool) -
     if let Some(error) = scans.error {
         return Err(error.into());
     }
-    eprintln!("tinylidar-ros: stopped: {} commands, {} dropped, {} rejected", total.counters.commanded, total.counters.dropped, total.counters.rejected);
+    eprintln!(
+        "tinylidar-ros: stopped: {} commands, {} dropped, {} missed, {} rejected",
+        total.counters.commanded,
+        total.counters.dropped,
+        total.counters.missed.unwrap_or(0),
+        total.counters.rejected
+    );
     Ok(total)
 }
 
@@ -82,13 +89,44 @@ struct Ros2Scans<'a> {
     last_error_log: Option<Instant>,
     /// Why the subscription can no longer be read; the loop then stops.
     error: Option<String>,
+    gaps: SequenceGaps<GUID>,
+}
+
+/// Counts the samples that never arrived, from each publisher's sequence numbers (DDS numbers a
+/// writer's samples 1, 2, 3, ...). Only gaps between two samples that did arrive count: a
+/// publisher that was running before the node started is not counted as missed before that.
+#[derive(Debug)]
+pub struct SequenceGaps<W> {
+    last: HashMap<W, i64>,
+    missed: u64,
+}
+
+impl<W: Eq + Hash> SequenceGaps<W> {
+    pub fn new() -> Self {
+        SequenceGaps { last: HashMap::new(), missed: 0 }
+    }
+
+    /// Sample `sequence` of `writer` arrived.
+    pub fn saw(&mut self, writer: W, sequence: i64) {
+        let last = self.last.entry(writer).or_insert(sequence - 1);
+        // A repeat or an older sample (a late retransmission) fills no gap and makes none.
+        if sequence > *last {
+            self.missed += u64::try_from(sequence - *last - 1).unwrap_or(0);
+            *last = sequence;
+        }
+    }
+
+    /// The samples missed since the last call.
+    pub fn take(&mut self) -> u64 {
+        std::mem::take(&mut self.missed)
+    }
 }
 
 impl<'a> Ros2Scans<'a> {
     fn new(subscription: &'a Subscription<LaserScan>) -> Result<Self, String> {
         let poll = Poll::new().map_err(|e| format!("mio: {e}"))?;
         poll.register(subscription, Token(0), Ready::readable(), PollOpt::edge()).map_err(|e| format!("mio: {e}"))?;
-        Ok(Ros2Scans { subscription, poll, events: Events::with_capacity(4), last_error_log: None, error: None })
+        Ok(Ros2Scans { subscription, poll, events: Events::with_capacity(4), last_error_log: None, error: None, gaps: SequenceGaps::new() })
     }
 }
 
@@ -101,7 +139,11 @@ impl ScanSource for Ros2Scans<'_> {
         // Edge-triggered: take everything there is.
         loop {
             match self.subscription.take() {
-                Ok(Some((scan, _info))) => queue.push_back(Arrival { scan, received: Instant::now() }),
+                Ok(Some((scan, info))) => {
+                    let sample = info.sample_identity();
+                    self.gaps.saw(sample.writer_guid, i64::from(sample.sequence_number));
+                    queue.push_back(Arrival { scan, received: Instant::now() });
+                }
                 Ok(None) => return true,
                 Err(error) => {
                     if self.last_error_log.is_none_or(|at| at.elapsed() >= Duration::from_secs(1)) {
@@ -111,6 +153,10 @@ impl ScanSource for Ros2Scans<'_> {
                 }
             }
         }
+    }
+
+    fn take_missed(&mut self) -> Option<u64> {
+        Some(self.gaps.take())
     }
 }
 
@@ -155,5 +201,28 @@ struct Ros2Sink(Publisher<AckermannDriveStamped>);
 impl DriveSink for Ros2Sink {
     fn publish(&mut self, drive: &AckermannDriveStamped) -> Result<(), String> {
         self.0.publish(drive.clone()).map_err(|e| format!("{e:?}"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::SequenceGaps;
+
+    #[test]
+    fn gaps_between_arrived_samples_count_per_publisher() {
+        let mut gaps = SequenceGaps::new();
+        // Publisher "a" was already at 40 when the node started: nothing missed before it.
+        for sequence in [40, 41, 44, 45] {
+            gaps.saw("a", sequence);
+        }
+        gaps.saw("b", 1);
+        gaps.saw("b", 3);
+        assert_eq!(gaps.take(), 2 + 1);
+        assert_eq!(gaps.take(), 0);
+        // A repeat or a late sample neither fills nor makes a gap.
+        gaps.saw("a", 45);
+        gaps.saw("a", 42);
+        gaps.saw("a", 46);
+        assert_eq!(gaps.take(), 0);
     }
 }

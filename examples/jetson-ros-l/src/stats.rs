@@ -38,6 +38,10 @@ pub struct Counters {
     pub rejected: u64,
     /// Scans dropped unprocessed because newer ones were waiting (queue full).
     pub dropped: u64,
+    /// Scans the transport knows were published but never reached the node (ROS 2: gaps in the
+    /// publisher's sequence numbers: lost on the network under best effort, or overwritten in the
+    /// DDS reader's cache). `None` where the transport cannot tell (ROS 1).
+    pub missed: Option<u64>,
     /// Neutral commands published by the fail-safe.
     pub fail_safe: u64,
     /// Commands the transport failed to publish.
@@ -72,6 +76,9 @@ impl Window {
             c.rejected,
             c.fail_safe,
         );
+        if let Some(missed) = c.missed {
+            line.push_str(&format!(", missed {missed}"));
+        }
         if c.publish_errors > 0 {
             line.push_str(&format!(", publish errors {}", c.publish_errors));
         }

@@ -136,7 +136,12 @@ pub fn run(params: &Params, driver: Driver, recorded: &[LaserScan], run: &Run) -
     row("scan arrival -> command published (node)", &mut node_window.latency);
     row("model inference", &mut node_window.inference);
     let c = &node_window.counters;
-    println!("commands lost {lost}, reordered {reordered}; node: dropped {} (queue full), rejected {}", c.dropped, c.rejected);
+    println!(
+        "commands lost {lost}, reordered {reordered}; node: dropped {} (queue full), missed {} (never taken from DDS), rejected {}",
+        c.dropped,
+        c.missed.unwrap_or(0),
+        c.rejected
+    );
     Ok(())
 }
 
