@@ -2,7 +2,7 @@
 //! test writes a `no_std` binary for `thumbv6m-none-eabi` (RP2040's Cortex-M0+) whose entry point
 //! runs `Firmware::new`, `Firmware::poll` (decoder, parser, scan pipeline, generated model,
 //! command mapping, reply encoder, writer) and `actuator_command` for every bundled TinyLidarNet
-//! and MLP model, fp32 and int8, on inputs the optimiser cannot see (`black_box`). Its panic
+//! and MLP model, fp32 and int8 (int8 in both kernel shapes), on inputs the optimiser cannot see (`black_box`). Its panic
 //! handler calls a function that does not exist, so the link fails if any panic survived
 //! optimisation. Built `--release` (opt-level "s" and 3, with and without LTO: what a board crate
 //! would use), and for `riscv32imc-unknown-none-elf` (the ESP32-C3) with targets/esp32c3's
@@ -15,7 +15,14 @@ use std::path::Path;
 use std::process::Command;
 
 /// Every model the check links.
-const MODELS: [&str; 12] = [
+const MODELS: [&str; 18] = [
+    // The Cortex-M0 shape `--target pico` builds (its assembly kernel on thumbv6m).
+    "tinylidarnet_l_int8_m0",
+    "tinylidarnet_m_int8_m0",
+    "tinylidarnet_s_int8_m0",
+    "mlp256_l_int8_m0",
+    "mlp256_m_int8_m0",
+    "mlp256_s_int8_m0",
     "tinylidarnet_l_int8",
     "tinylidarnet_m_int8",
     "tinylidarnet_s_int8",

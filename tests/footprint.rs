@@ -1,6 +1,7 @@
 //! Flash footprint and worst-case stack bound of the generated int8 TinyLidarNet L module on the
 //! Raspberry Pi Pico's target, `thumbv6m-none-eabi` (RP2040, Cortex-M0+), measured on firmware
-//! that really links it.
+//! that really links it. The module is the Cortex-M0 shape `--target pico` builds
+//! (`tinylidarnet_l_int8_m0`, with tinylidar-runtime's assembly kernel).
 //!
 //! The test writes a small firmware crate into `CARGO_TARGET_TMPDIR`: a `no_std` library holding
 //! the committed generated module (`#[path]`), and three `#![no_main]` binaries, each an `entry`
@@ -38,7 +39,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::process::Command;
 
-use tinylidar::models::tinylidarnet_l_int8 as model;
+use tinylidar::models::tinylidarnet_l_int8_m0 as model;
 use tinylidar_footprint::{Firmware, StackAnalysis};
 
 /// The firmware binaries: name, the wrapper symbol of the entry point, and the source of its
@@ -163,7 +164,7 @@ fn int8_tinylidarnet_l_flash_footprint_and_stack_bound_on_thumbv6m() {
         .output()
         .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
     let mut table = format!(
-        "tinylidarnet_l_int8 on thumbv6m-none-eabi ({}; panic=abort, codegen-units=1, fat LTO)\n\
+        "tinylidarnet_l_int8_m0 on thumbv6m-none-eabi ({}; panic=abort, codegen-units=1, fat LTO)\n\
          WEIGHT_BYTES {} B, ARENA_BYTES {} B, SCRATCH_BYTES {} B\n\n",
         version.unwrap_or_else(|e| format!("rustc -V failed: {e}")),
         model::WEIGHT_BYTES,
@@ -355,12 +356,15 @@ fn is_precompiled(name: &str) -> bool {
 }
 
 fn write_firmware_crate(crate_dir: &Path) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let src = crate_dir.join("src");
     std::fs::create_dir_all(src.join("bin")).expect("temp dir");
     let mut manifest = String::from(
         "[package]\nname = \"footprint-fw\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n\
          [lib]\npath = \"src/lib.rs\"\n\n",
     );
+    // The Cortex-M0 module calls the runtime's kernels.
+    writeln!(manifest, "[dependencies]\ntinylidar-runtime = {{ path = {:?} }}\n", root.join("runtime").display().to_string()).unwrap();
     for &(firmware, _, _) in FIRMWARES {
         writeln!(
             manifest,
@@ -374,7 +378,7 @@ fn write_firmware_crate(crate_dir: &Path) {
          [profile.fw-3]\ninherits = \"release\"\nopt-level = 3\n\n[workspace]\n",
     );
     std::fs::write(crate_dir.join("Cargo.toml"), manifest).expect("write Cargo.toml");
-    let module = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/generated/modules/tinylidarnet_l_int8.rs");
+    let module = root.join("models/generated/modules/tinylidarnet_l_int8_m0.rs");
     std::fs::write(
         src.join("lib.rs"),
         format!(

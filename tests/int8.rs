@@ -74,6 +74,33 @@ fn generated_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_
     }
 }
 
+/// The Cortex-M0-shaped modules (`--target pico`'s loops: offset-binary, channel-blocked, their
+/// kernel's portable twin on the host) give the reference interpreter's bits too, and the float
+/// outputs of the portable module of the same calibration.
+#[test]
+fn cortex_m0_shaped_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_scan() {
+    assert_eq!(models::M0_MODELS.len(), 7, "every bundled model has a Cortex-M0-shaped module");
+    for m0 in models::M0_MODELS {
+        let portable = CompiledInt8Model::named(m0.name).expect("the portable module of the same model");
+        let Calibrated { scans, graph } = calibrated(portable);
+        let mut mismatches = 0;
+        for (index, scan) in scans.iter().enumerate() {
+            let input = reference::quantize_input(&graph, scan);
+            let got_input: Vec<i8> = scan.iter().map(|&x| (m0.quantize_input)(x)).collect();
+            assert_eq!(got_input, input, "{} scan {index}: input quantization differs", m0.name);
+            let (want, got) = (reference::run_quantized(&graph, &input), m0.run_quantized(&input));
+            if got != want {
+                mismatches += 1;
+                eprintln!("{} (Cortex-M0 shape) scan {index}: generated {got:?}, reference {want:?}", m0.name);
+            }
+            let (got, want) = (m0.run(scan), portable.run(scan));
+            assert_eq!(got.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), want.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), "{} scan {index}", m0.name);
+        }
+        println!("{:<26} Cortex-M0 shape: {} scans bit-exact", m0.name, scans.len() - mismatches);
+        assert_eq!(mismatches, 0, "{}: the Cortex-M0 shape differs from the reference interpreter", m0.name);
+    }
+}
+
 /// Inputs the recorded scans never contain still quantize identically: out-of-range, negative,
 /// huge, infinite, NaN, and values exactly halfway between two codes.
 #[test]

@@ -126,7 +126,8 @@ fn examples_pico_l_is_what_the_compiler_emits_today_and_builds() {
         .expect("bundled recording");
     let inputs = check::model_inputs(&recording, &graph.metadata).expect("preprocess");
     let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
-    let int8 = tinylidar_compile::compile(graph, calibrate, &codegen::Options::named("model")).expect("int8");
+    let options = codegen::Options::named("model").with_kernels(codegen::Kernels::for_target("pico"));
+    let int8 = tinylidar_compile::compile(graph, calibrate, &options).expect("int8");
     let emitted = emitted::emit_relocated("pico", &int8.module, "models/tinylidarnet_l.onnx");
     emitted::assert_example_is("pico-l", &emitted, "models/tinylidarnet_l.onnx", "pico");
     let example = root().join("examples/pico-l");
@@ -237,7 +238,8 @@ fn every_bundled_model_fits_the_pico() {
     let mut built = 0;
     let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
     for stem in &stems {
-        for (suffix, precision) in [("_int8", "int8"), ("", "fp32")] {
+        // int8 in the Cortex-M0 shape: what `--target pico` builds.
+        for (suffix, precision) in [("_int8_m0", "int8"), ("", "fp32")] {
             let module = root().join("models/generated/modules").join(format!("{stem}{suffix}.rs"));
             if !module.is_file() {
                 failures.push(format!("{stem} {precision}: no committed module {}", module.display()));

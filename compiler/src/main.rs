@@ -66,6 +66,10 @@ struct HilArgs {
     /// Calibrate on this recording instead of the bundled scans (as the crate was compiled).
     #[arg(long, value_name = "RECORDING")]
     scans: Option<PathBuf>,
+    /// The `--target` the board's crate was emitted with: its kernels decide the layout of the
+    /// weights whose hash the board reports (pico and qemu-m0 pack them for the Cortex-M0).
+    #[arg(long, default_value = "pico")]
+    target: String,
     /// int8 calibration, as for compiling.
     #[arg(long, default_value = "best", value_parser = parse_choice)]
     calibration: quantize::Choice,
@@ -170,7 +174,8 @@ fn compile(args: CompileArgs) -> Result<()> {
     // The module is named after the file it is written to; its weights file takes the same name.
     // With --target that file is the template's src/model/model.rs, whatever the folder is called.
     let module_file = if args.target.is_some() { PathBuf::from(emit::target::MODEL_FILE) } else { out.clone() };
-    let options = codegen::Options::named(emit::module_name(&module_file));
+    let kernels = args.target.as_deref().map_or(codegen::Kernels::Portable, codegen::Kernels::for_target);
+    let options = codegen::Options::named(emit::module_name(&module_file)).with_kernels(kernels);
     if imported.quantization.is_some() {
         anyhow::ensure!(
             args.precision == Precision::Int8,
@@ -371,7 +376,8 @@ fn hil(args: HilArgs) -> Result<()> {
         progress.set_position(done as u64);
     };
     let quantization = Quantization::Calibrate { scans: &inputs, choice: args.calibration, source: &label, progress: &mut update };
-    let compiled = tinylidar_compile::compile(graph, quantization, &codegen::Options::named("model")).with_context(|| format!("int8 compilation of {}", args.model.display()))?;
+    let options = codegen::Options::named("model").with_kernels(codegen::Kernels::for_target(&args.target));
+    let compiled = tinylidar_compile::compile(graph, quantization, &options).with_context(|| format!("int8 compilation of {}", args.model.display()))?;
     progress.finish_and_clear();
     let plan::Plan::Int8(plan) = compiled.plan else { anyhow::bail!("not an int8 plan") };
     let contract = plan.graph.metadata.contract();

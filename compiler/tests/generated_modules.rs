@@ -54,6 +54,10 @@ fn onnx_files(folder: &Path, suffix: &str) -> Vec<PathBuf> {
 ///   (`<name>_int8_floatio_qdq_litert`).
 ///
 /// Models are compiled on parallel threads: calibration dominates and every model is independent.
+/// The models that also get a Cortex-M0-shaped int8 module (`<name>_int8_m0`, the same plan): the
+/// bundled ones, which `--target pico` builds.
+const CORTEX_M0_MODELS: [&str; 7] = ["mlp256_l", "mlp256_m", "mlp256_s", "tinylidarnet_l", "tinylidarnet_l_torch", "tinylidarnet_m", "tinylidarnet_s"];
+
 fn generate(out: &Path) {
     let scans_path = root().join("models/data/recorded_scans.mcap");
     let recording = tinylidar_scans::read(&scans_path, &Default::default()).unwrap_or_else(|e| panic!("{}: {e}", scans_path.display()));
@@ -78,6 +82,12 @@ fn generate(out: &Path) {
             Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
         let int8 = compile(graph, calibrate, &codegen::Options::named(&int8_name)).unwrap_or_else(|e| panic!("{} in int8: {e}", model.display()));
         write(&int8.module, &int8_name);
+        if CORTEX_M0_MODELS.contains(&name.as_str()) {
+            let m0_name = format!("{int8_name}_m0");
+            let options = codegen::Options::named(&m0_name).with_kernels(codegen::Kernels::CortexM0);
+            let m0 = codegen::generate(&int8.plan, &int8.report, &options).unwrap_or_else(|e| panic!("{} in the Cortex-M0 shape: {e}", model.display()));
+            write(&m0, &m0_name);
+        }
     };
     let prequantized = |file: &Path, runtimes: &[(Runtime, &str)]| {
         let imported = tinylidar_compile::import::import(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
@@ -168,7 +178,11 @@ fn every_committed_module_is_declared_in_the_models_crate() {
     let lib = std::fs::read_to_string(&lib_path).unwrap_or_else(|e| panic!("{}: {e}", lib_path.display()));
     let words: BTreeSet<&str> = lib.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).collect();
     let modules: Vec<String> = file_names(&committed_dir()).into_iter().filter_map(|n| n.strip_suffix(".rs").map(str::to_string)).collect();
-    assert_eq!(modules.len(), 25, "8 float models in fp32 and int8, 4 pre-quantized fixtures for 2 runtimes, 1 float-I/O fixture: {modules:?}");
+    assert_eq!(
+        modules.len(),
+        32,
+        "8 float models in fp32 and int8, 4 pre-quantized fixtures for 2 runtimes, 1 float-I/O fixture, 7 Cortex-M0 shapes: {modules:?}"
+    );
     let missing: Vec<&String> = modules.iter().filter(|m| !words.contains(m.as_str())).collect();
     assert!(missing.is_empty(), "modules not in the `bundled!` list of {}: {missing:?}", lib_path.display());
 }

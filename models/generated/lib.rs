@@ -200,6 +200,7 @@ macro_rules! bundled {
         float { $($name:ident $int8:ident $onnx:literal;)* }
         prequantized { $($qname:ident $litert:ident $tflm:ident $qdq:literal;)* }
         floatio { $($floatio:ident;)* }
+        cortex_m0 { $($m0name:ident $m0:ident $m0onnx:literal;)* }
     ) => {
         /// The generated modules, one per model (`models::tinylidarnet_l`, ...).
         #[path = "modules"]
@@ -208,12 +209,18 @@ macro_rules! bundled {
             $(pub mod $name; pub mod $int8;)*
             $(pub mod $litert; pub mod $tflm;)*
             $(pub mod $floatio;)*
+            $(pub mod $m0;)*
 
             /// Every compiled model, in file-name order (the tiny test model last).
             pub const MODELS: &[CompiledModel] = &[$(fp32!($name, $onnx)),*];
 
             /// The int8 module of every model, in the same order.
             pub const INT8_MODELS: &[CompiledInt8Model] = &[$(int8!($name => $int8, $onnx)),*];
+
+            /// The Cortex-M0-shaped int8 modules (`--target pico`'s loops; on the host their kernel
+            /// is the assembly's portable twin), each compiled from the same calibration as the
+            /// `INT8_MODELS` entry of the same name.
+            pub const M0_MODELS: &[CompiledInt8Model] = &[$(int8!($m0name => $m0, $m0onnx)),*];
 
             /// Every pre-quantized fixture, once per runtime.
             pub const PREQUANTIZED_MODELS: &[PrequantizedModel] = &[
@@ -247,5 +254,15 @@ bundled! {
     // tests/prequantized.rs runs them by name.
     floatio {
         tinylidarnet_l_int8_floatio_qdq_litert;
+    }
+    // The Cortex-M0 shape (`<name>_int8_m0`, what `--target pico` builds) of every bundled model.
+    cortex_m0 {
+        mlp256_l mlp256_l_int8_m0 "models/mlp256_l.onnx";
+        mlp256_m mlp256_m_int8_m0 "models/mlp256_m.onnx";
+        mlp256_s mlp256_s_int8_m0 "models/mlp256_s.onnx";
+        tinylidarnet_l tinylidarnet_l_int8_m0 "models/tinylidarnet_l.onnx";
+        tinylidarnet_l_torch tinylidarnet_l_torch_int8_m0 "models/tinylidarnet_l_torch.onnx";
+        tinylidarnet_m tinylidarnet_m_int8_m0 "models/tinylidarnet_m.onnx";
+        tinylidarnet_s tinylidarnet_s_int8_m0 "models/tinylidarnet_s.onnx";
     }
 }

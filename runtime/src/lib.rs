@@ -1,6 +1,7 @@
 //! `tinylidar-runtime`: the scan preprocessing and command mapping every tinylidar driver
 //! links (ESP32-S3, RP2040 Pico, the Jetson ROS node, and host tools), so a number measured
-//! on the host holds on the car. `no_std`, no allocation, no `unsafe`, no panics on any input.
+//! on the host holds on the car. `no_std`, no allocation, no panics on any input, and no `unsafe` but the call into one
+//! assembly kernel ([`kernels`], Cortex-M0 only).
 //!
 //! # Scan side, in order
 //!
@@ -95,7 +96,8 @@
 //! `defmt`: derives `defmt::Format` for the error, report and config types and the protocol's
 //! messages.
 #![no_std]
-#![forbid(unsafe_code)]
+// `deny`, not `forbid`: one module, `kernels::cortex_m0`, calls its assembly loop.
+#![deny(unsafe_code)]
 #![warn(missing_docs)]
 #![cfg_attr(
     not(test),
@@ -115,6 +117,7 @@ pub mod contract;
 pub mod error;
 pub mod filter;
 pub mod firmware;
+pub mod kernels;
 pub mod layout;
 pub mod median;
 pub mod pipeline;

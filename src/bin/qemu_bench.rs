@@ -52,6 +52,9 @@ struct Arch {
     cpi_reason: &'static str,
     /// Measured rows of other runtimes, shown beside L int8.
     baselines: &'static [Baseline],
+    /// The committed modules measured when no `--module` is given: the ones this architecture's
+    /// `--target` builds, first.
+    default_modules: &'static [&'static str],
 }
 
 /// Another runtime's instruction count for TinyLidarNet L int8, counted the same way.
@@ -79,6 +82,7 @@ const M0: Arch = Arch {
                  code and weights assumed to hit SRAM or the XIP cache (misses cost more)",
     // Issue 11's table (not rerun here); the paper measured 196 ms on a Pico.
     baselines: &[Baseline { what: "TFLM + CMSIS-NN (-O3), L int8, issue 11", instructions: 11.79e6, measured: "paper, measured on a Pico: 196 ms" }],
+    default_modules: &["tinylidarnet_l_int8_m0", "tinylidarnet_m_int8_m0", "tinylidarnet_s_int8_m0", "tinylidarnet_l_int8", "tinylidarnet_l"],
 };
 
 const RV32: Arch = Arch {
@@ -97,6 +101,7 @@ const RV32: Arch = Arch {
     cpi_reason: "ESP32-C3: in-order single-issue RV32IMC core, 1-cycle MUL; assumed ~1 cycle per instruction with code and weights in SRAM or the \
                  flash cache (an assumption, not a measurement: cache misses, taken branches and load-use stalls add cycles)",
     baselines: &[],
+    default_modules: &["tinylidarnet_l_int8", "tinylidarnet_m_int8", "tinylidarnet_s_int8", "tinylidarnet_l"],
 };
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq)]
@@ -119,8 +124,6 @@ impl ArchChoice {
     }
 }
 
-const DEFAULT_MODULES: [&str; 4] = ["tinylidarnet_l_int8", "tinylidarnet_m_int8", "tinylidarnet_s_int8", "tinylidarnet_l"];
-
 #[derive(Parser, Debug)]
 #[command(name = "tinylidar-qemu-bench", version)]
 struct Args {
@@ -128,7 +131,8 @@ struct Args {
     #[arg(long, value_enum, default_value_t = ArchChoice::M0)]
     arch: ArchChoice,
     /// A generated module (`<name>.rs` with its `<name>.weights.bin` beside it); repeatable.
-    /// Default: TinyLidarNet L, M, S int8 and L fp32 from models/generated/modules/.
+    /// Default: TinyLidarNet L, M, S int8 (for m0 in the Cortex-M0 shape `--target pico` builds,
+    /// and L also in the portable shape) and L fp32 from models/generated/modules/.
     #[arg(long = "module", value_name = "PATH.rs")]
     modules: Vec<PathBuf>,
     /// The recording whose scan is fed to the model.
@@ -168,16 +172,19 @@ fn main() -> ExitCode {
 
 fn run(args: Args) -> Result<(), String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let modules: Vec<PathBuf> = if args.modules.is_empty() {
-        DEFAULT_MODULES.iter().map(|name| root.join("models/generated/modules").join(format!("{name}.rs"))).collect()
-    } else {
-        args.modules.clone()
+    let modules_of = |arch: &Arch| -> Vec<PathBuf> {
+        if args.modules.is_empty() {
+            arch.default_modules.iter().map(|name| root.join("models/generated/modules").join(format!("{name}.rs"))).collect()
+        } else {
+            args.modules.clone()
+        }
     };
     let recording = tinylidar_scans::open(&args.recording)
         .and_then(|bag| bag.read_scans(None, |_, _| {}))
         .map_err(|e| format!("{}: {e}", args.recording.display()))?;
     let scan = recording.scans.get(args.scan).ok_or_else(|| format!("{} has {} scans", args.recording.display(), recording.scans.len()))?;
     for arch in args.arch.archs() {
+        let modules = modules_of(arch);
         let mut results = Vec::new();
         for module in &modules {
             eprintln!("{}: building and running {} ...", arch.target, module.display());
@@ -306,6 +313,7 @@ fn print_table(arch: &Arch, results: &[Measured], modules: &[PathBuf]) {
     println!();
     println!("| module | precision | MACs | predict_quantized | per MAC | predict (float in/out) | per MAC | {} @{mhz} MHz, CPI {} |", arch.chip, arch.cpi);
     println!("|---|---|---|---|---|---|---|---|");
+    let mut baselines_shown = false;
     for r in results {
         let timed = r.predict_quantized.unwrap_or(r.predict);
         let per_mac = |i: f64| format!("{:.2}", i / r.macs as f64);
@@ -325,7 +333,8 @@ fn print_table(arch: &Arch, results: &[Measured], modules: &[PathBuf]) {
             per_mac(r.predict),
             chip_ms(timed)
         );
-        if r.name.starts_with("tinylidarnet_l") && r.predict_quantized.is_some() {
+        if r.name.starts_with("tinylidarnet_l") && r.predict_quantized.is_some() && !baselines_shown {
+            baselines_shown = true;
             for baseline in arch.baselines {
                 println!(
                     "| {} | int8 | {} | {} | {:.2} | - | - | {:.1} ms ({}) |",

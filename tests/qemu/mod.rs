@@ -145,7 +145,8 @@ pub fn s_int8_matches_the_reference_and_drops_broken_frames(board: &Board) {
     let recording = recording();
     let inputs = check::model_inputs(&recording, &graph.metadata).expect("preprocess");
     let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
-    let compiled = tinylidar_compile::compile(graph, calibrate, &codegen::Options::named("model")).expect("int8");
+    let options = codegen::Options::named("model").with_kernels(codegen::Kernels::for_target(board.target));
+    let compiled = tinylidar_compile::compile(graph, calibrate, &options).expect("int8");
     let dir = board.emit(&compiled.module, &model, "tinylidarnet_s");
     let elf = board.build_firmware(&dir);
     let plan::Plan::Int8(plan) = compiled.plan else { panic!("int8 plan") };
@@ -226,22 +227,31 @@ fn check_s<M: tinylidar_runtime::firmware::Model, const N: usize>(
     Ok(())
 }
 
-// The committed L int8 module, on the host: the same code the board runs, built for x86.
+// The committed L int8 modules, on the host: the same code the board runs, built for x86 (the
+// Cortex-M0 shape with the portable twin of its assembly kernel).
 tinylidar_runtime::firmware_model!(LHost = tinylidar::models::tinylidarnet_l_int8);
+tinylidar_runtime::firmware_model!(LHostM0 = tinylidar::models::tinylidarnet_l_int8_m0);
 
-/// The L check (see the module docs): as many scans as fit `budget`, at least `min_scans`.
+/// The L check (see the module docs): as many scans as fit `budget`, at least `min_scans`, with the
+/// committed module of the loops the board's `--target` gets.
 pub fn l_int8_matches_the_host_module(board: &Board, budget: Duration, min_scans: usize) {
+    match codegen::Kernels::for_target(board.target) {
+        codegen::Kernels::Portable => l_int8_run(board, "tinylidarnet_l_int8", LHost::new(), budget, min_scans),
+        codegen::Kernels::CortexM0 => l_int8_run(board, "tinylidarnet_l_int8_m0", LHostM0::new(), budget, min_scans),
+    }
+}
+
+fn l_int8_run<H: tinylidar_runtime::firmware::Model>(board: &Board, name: &str, host: H, budget: Duration, min_scans: usize) {
     board.require_qemu();
-    let path = root().join("models/generated/modules/tinylidarnet_l_int8.rs");
+    let path = root().join(format!("models/generated/modules/{name}.rs"));
     let text = std::fs::read_to_string(&path).expect("committed module");
-    let weights = std::fs::read(path.with_file_name("tinylidarnet_l_int8.weights.bin")).expect("its weights");
-    let module = codegen::Module { name: "tinylidarnet_l_int8".into(), file: syn::parse_file(&text).expect("Rust"), text, weights };
+    let weights = std::fs::read(path.with_file_name(format!("{name}.weights.bin"))).expect("its weights");
+    let module = codegen::Module { name: name.into(), file: syn::parse_file(&text).expect("Rust"), text, weights };
     let dir = board.emit(&module, &root().join("models/tinylidarnet_l.onnx"), "tinylidarnet_l");
     let elf = board.build_firmware(&dir);
-    let host = LHost::new();
     assert_eq!(host.info().input_len, 1081);
     let contract = tinylidar_runtime::model_contract!(tinylidar::models::tinylidarnet_l_int8);
-    let mut firmware = tinylidar_runtime::firmware::Firmware::<LHost, { hil::SENSOR_BEAMS }, 1081>::new(host, contract).expect("host firmware");
+    let mut firmware = tinylidar_runtime::firmware::Firmware::<H, { hil::SENSOR_BEAMS }, 1081>::new(host, contract).expect("host firmware");
     let recording = recording();
     let (_qemu, mut link) = board.start(&elf);
     let options = HilOptions { time_budget: Some(budget), ..HilOptions::default() };
@@ -249,5 +259,5 @@ pub fn l_int8_matches_the_host_module(board: &Board, budget: Duration, min_scans
     assert!(report.mismatches.is_empty(), "replies differ from the host: {:#?}", &report.mismatches[..report.mismatches.len().min(3)]);
     assert!(report.scans >= min_scans, "only {} scans in {budget:?}", report.scans);
     assert_eq!((report.identical, report.stats.inferences as usize), (report.scans, report.scans), "{:?}", report.stats);
-    println!("{} L int8: {} scans bit-identical\n{}", board.target, report.scans, report.latency_table(Some(0)));
+    println!("{} L int8 ({name}): {} scans bit-identical\n{}", board.target, report.scans, report.latency_table(Some(0)));
 }

@@ -9,7 +9,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use super::helpers::{f32_literal, i32_vector, int_literal, int_vector, usize_literal};
-use super::{const_ident, ident, math, CodegenError, WeightsFile};
+use super::{blocked, const_ident, ident, math, CodegenError, Kernels, WeightsFile};
 use crate::ir::Activation;
 use crate::plan::{ArenaPlan, ArenaStep};
 use crate::quantize::fixed::{SplitMultiplier, F64_SIGNIFICANT_BITS, SPLIT_ACC_MAX, SPLIT_PIECE_BITS};
@@ -17,14 +17,24 @@ use crate::quantize::{QKind, QLayer, Requantization, ScaleOrigin, INT8_CODES, Q1
 
 /// Scratch, entry points, every layer and the integer kernels; the weight matrices go into
 /// `weights`.
-pub(super) fn emit_body(plan: &ArenaPlan, names: &[String], weights: &mut WeightsFile) -> Result<TokenStream, CodegenError> {
-    let scratch = emit_scratch();
-    let entry = emit_entry_points(plan, names);
-    let layers = plan.steps.iter().map(|step| emit_layer(&plan.graph.layers[step.layer], step, &names[step.layer], weights)).collect::<Result<Vec<_>, _>>()?;
+pub(super) fn emit_body(plan: &ArenaPlan, names: &[String], weights: &mut WeightsFile, kernels: Kernels) -> Result<TokenStream, CodegenError> {
+    let scratch = emit_scratch(kernels);
+    let entry = emit_entry_points(plan, names, kernels);
+    let layers = plan
+        .steps
+        .iter()
+        .map(|step| {
+            let (layer, name) = (&plan.graph.layers[step.layer], &names[step.layer]);
+            match kernels {
+                Kernels::Portable => emit_layer(layer, step, name, weights),
+                Kernels::CortexM0 => blocked::emit_layer(layer, step, name, weights),
+            }
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let uses = |rule: Requantization| plan.graph.layers.iter().any(|l| l.requantization == rule);
     let split = plan.graph.layers.iter().any(uses_split);
     let wide = plan.graph.layers.iter().any(|l| l.requantization == Requantization::Gemmlowp && !uses_split(l));
-    let fixed = emit_fixed_point(wide, split);
+    let fixed = emit_fixed_point(wide, split, kernels);
     let exact = uses(Requantization::RoundedDouble).then(emit_exact_f64_rounding);
     let tanh = (plan.graph.output_activation == Activation::Tanh && plan.graph.activation_output.is_none()).then(math::emit_tanh);
     Ok(quote! {
@@ -37,7 +47,7 @@ pub(super) fn emit_body(plan: &ArenaPlan, names: &[String], weights: &mut Weight
     })
 }
 
-fn describe(layer: &QLayer) -> String {
+pub(super) fn describe(layer: &QLayer) -> String {
     match layer.kind {
         QKind::Conv1d { in_len, in_channels, out_channels, kernel, stride, dilation } => format!(
             "Conv1d {in_len}x{in_channels} -> {}x{out_channels}, k{kernel} s{stride} d{dilation}",
@@ -49,7 +59,7 @@ fn describe(layer: &QLayer) -> String {
 
 /// The header lines particular to an int8 module: the input quantization, the scales' origin and
 /// the scheme.
-pub(super) fn header_notes(plan: &ArenaPlan) -> Vec<String> {
+pub(super) fn header_notes(plan: &ArenaPlan, kernels: Kernels) -> Vec<String> {
     let graph = &plan.graph;
     let source = &graph.source;
     let output = graph.output_params();
@@ -89,6 +99,9 @@ pub(super) fn header_notes(plan: &ArenaPlan) -> Vec<String> {
         "(`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the".to_string(),
         "division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.".to_string(),
     ];
+    if kernels == Kernels::CortexM0 {
+        lines.extend(blocked::header_notes());
+    }
     if graph.layers.iter().any(|l| l.requantization == Requantization::RoundedDouble) {
         lines.extend([
             String::new(),
@@ -159,12 +172,21 @@ pub(super) fn emit_consts(plan: &ArenaPlan) -> TokenStream {
     }
 }
 
-fn emit_scratch() -> TokenStream {
+/// The arena's element: raw int8 values, or their offset-binary bytes in the Cortex-M0 shape.
+fn arena_element(kernels: Kernels) -> TokenStream {
+    match kernels {
+        Kernels::Portable => quote! { i8 },
+        Kernels::CortexM0 => quote! { u8 },
+    }
+}
+
+fn emit_scratch(kernels: Kernels) -> TokenStream {
+    let element = arena_element(kernels);
     quote! {
         /// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
         /// fixed at compile time (see the layer table above).
         pub struct Scratch {
-            arena: [i8; ARENA_BYTES],
+            arena: [#element; ARENA_BYTES],
         }
 
         impl Scratch {
@@ -182,7 +204,29 @@ fn emit_scratch() -> TokenStream {
     }
 }
 
-fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
+fn emit_entry_points(plan: &ArenaPlan, names: &[String], kernels: Kernels) -> TokenStream {
+    let element = arena_element(kernels);
+    let input = quote! { scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS] };
+    let (store_scan, store_quantized, load_raw) = match kernels {
+        Kernels::Portable => (
+            quote! { *q = quantize_input(x); },
+            quote! { #input.copy_from_slice(scan); },
+            quote! { raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]); },
+        ),
+        Kernels::CortexM0 => (
+            quote! { *q = to_offset_binary(quantize_input(x)); },
+            quote! {
+                for (q, &x) in #input.iter_mut().zip(scan) {
+                    *q = to_offset_binary(x);
+                }
+            },
+            quote! {
+                for (q, &stored) in raw.iter_mut().zip(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]) {
+                    *q = from_offset_binary(stored);
+                }
+            },
+        ),
+    };
     let calls = plan.steps.iter().map(|step| {
         let function = ident(&names[step.layer]);
         quote! { #function(arena); }
@@ -226,8 +270,8 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
         /// and returns its [`OUTPUT_LEN`] outputs. Float is used only to quantize the input and to
         /// dequantize the outputs.
         pub fn predict(scan: &[f32; INPUT_LEN * INPUT_CHANNELS], scratch: &mut Scratch) -> [f32; OUTPUT_LEN] {
-            for (q, &x) in scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].iter_mut().zip(scan) {
-                *q = quantize_input(x);
+            for (q, &x) in #input.iter_mut().zip(scan) {
+                #store_scan
             }
             let raw = run(&mut scratch.arena);
             let mut out = [0.0f32; OUTPUT_LEN];
@@ -240,7 +284,7 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
         /// Runs the model on an already-quantized scan (see [`quantize_input`]) and returns the raw
         /// int8 outputs (before the output activation): integer arithmetic only.
         pub fn predict_quantized(scan: &[i8; INPUT_LEN * INPUT_CHANNELS], scratch: &mut Scratch) -> [i8; OUTPUT_LEN] {
-            scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].copy_from_slice(scan);
+            #store_quantized
             run(&mut scratch.arena)
         }
 
@@ -261,10 +305,10 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String]) -> TokenStream {
         #int8_output
 
         /// The layers in order, on the arena; returns the int8 outputs.
-        fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
+        fn run(arena: &mut [#element; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
             #(#calls)*
             let mut raw = [0i8; OUTPUT_LEN];
-            raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]);
+            #load_raw
             raw
         }
     }
@@ -404,7 +448,7 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: &mut Weight
 
 /// The per-channel requantization constants of one layer and the expression that applies them to
 /// `acc` for output channel `c`.
-fn emit_requantization(layer: &QLayer, name: &str) -> Result<(TokenStream, TokenStream), CodegenError> {
+pub(super) fn emit_requantization(layer: &QLayer, name: &str) -> Result<(TokenStream, TokenStream), CodegenError> {
     let [zero_point, clamp_min, clamp_max, out_channels] = ["OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS"].map(|what| const_ident(name, what));
     Ok(match layer.requantization {
         Requantization::Gemmlowp => {
@@ -454,9 +498,37 @@ fn emit_requantization(layer: &QLayer, name: &str) -> Result<(TokenStream, Token
     })
 }
 
-fn emit_fixed_point(gemmlowp: bool, split: bool) -> TokenStream {
+fn emit_fixed_point(gemmlowp: bool, split: bool, kernels: Kernels) -> TokenStream {
     let gemmlowp = gemmlowp.then(emit_gemmlowp);
     let split = split.then(emit_split);
+    let dot = match kernels {
+        Kernels::Portable => emit_dot_i8(),
+        Kernels::CortexM0 => blocked::emit_helpers(),
+    };
+    quote! {
+        #dot
+
+        #gemmlowp
+        #split
+
+        /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
+        /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
+        fn round_half_away_from_zero(v: f32) -> i32 {
+            let truncated = v as i32;
+            let fraction = v - truncated as f32;
+            if fraction >= 0.5 {
+                truncated.saturating_add(1)
+            } else if fraction <= -0.5 {
+                truncated.saturating_sub(1)
+            } else {
+                truncated
+            }
+        }
+    }
+}
+
+/// The portable kernel: one int8 dot product per output value.
+fn emit_dot_i8() -> TokenStream {
     quote! {
         /// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
         /// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
@@ -478,29 +550,12 @@ fn emit_fixed_point(gemmlowp: bool, split: bool) -> TokenStream {
             }
             lanes.iter().sum::<i32>() + tail
         }
-
-        #gemmlowp
-        #split
-
-        /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
-        /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
-        fn round_half_away_from_zero(v: f32) -> i32 {
-            let truncated = v as i32;
-            let fraction = v - truncated as f32;
-            if fraction >= 0.5 {
-                truncated.saturating_add(1)
-            } else if fraction <= -0.5 {
-                truncated.saturating_sub(1)
-            } else {
-                truncated
-            }
-        }
     }
 }
 
 /// Does a gemmlowp layer requantize in 32-bit pieces ([`SplitMultiplier`])? When every channel has
 /// the split form.
-fn uses_split(layer: &QLayer) -> bool {
+pub(super) fn uses_split(layer: &QLayer) -> bool {
     layer.requantization == Requantization::Gemmlowp && layer.requant.iter().all(|&q| SplitMultiplier::new(q).is_some())
 }
 

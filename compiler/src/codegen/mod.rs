@@ -14,6 +14,7 @@
 //! is checked at compile time and its sha256 is in the header. Biases, requantization constants and
 //! tables stay in the text.
 
+pub mod blocked;
 mod fp32;
 pub mod helpers;
 pub mod int8;
@@ -38,12 +39,42 @@ pub struct Options {
     /// model's file stem, plus `_int8` for a calibrated int8 module or `_litert` / `_tflm` for a
     /// pre-quantized one (the names build.rs gives its modules).
     pub name: Option<String>,
+    /// The loops an int8 module runs (fp32 modules have one shape).
+    pub kernels: Kernels,
 }
 
 impl Options {
     /// Options for a module called `name` (written as `<name>.rs`).
     pub fn named(name: impl Into<String>) -> Options {
-        Options { name: Some(name.into()) }
+        Options { name: Some(name.into()), ..Options::default() }
+    }
+
+    /// The same options with `kernels`.
+    pub fn with_kernels(self, kernels: Kernels) -> Options {
+        Options { kernels, ..self }
+    }
+}
+
+/// The shape of an int8 module's layer loops. Both give the same bits (the tests compare them).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Kernels {
+    /// One dot product per output value, in the module itself: `core` only, for any target.
+    #[default]
+    Portable,
+    /// For the Cortex-M0+ (ARMv6-M, `--target pico` and `--target qemu-m0`): blocks of output
+    /// channels share each loaded input ([`blocked`]), activations and weights are offset-binary
+    /// bytes, and the dot products come from `tinylidar_runtime::kernels`, which runs them in
+    /// assembly on ARMv6-M. The module then needs the runtime crate beside it.
+    CortexM0,
+}
+
+impl Kernels {
+    /// The shape a target template's model gets: the Cortex-M0 loops for the ARMv6-M boards.
+    pub fn for_target(target: &str) -> Kernels {
+        match target {
+            "pico" | "qemu-m0" => Kernels::CortexM0,
+            _ => Kernels::Portable,
+        }
     }
 }
 
@@ -109,6 +140,13 @@ impl WeightsFile {
         at
     }
 
+    /// Appends bytes as they are; returns their byte offset.
+    pub(crate) fn push_bytes(&mut self, bytes: &[u8]) -> usize {
+        let at = self.bytes.len();
+        self.bytes.extend_from_slice(bytes);
+        at
+    }
+
     /// Appends f32 values, little-endian; returns their byte offset.
     pub(crate) fn push_f32(&mut self, values: &[f32]) -> usize {
         let at = self.bytes.len();
@@ -138,10 +176,11 @@ pub fn generate(plan: &Plan, report: &Report, options: &Options) -> Result<Modul
     let mut weights = WeightsFile::default();
     let (notes, consts, body) = match plan {
         Plan::Fp32(p) => (fp32::header_notes(), fp32::emit_consts(p), fp32::emit_body(p, &names, &mut weights)),
-        Plan::Int8(p) => (int8::header_notes(p), int8::emit_consts(p), int8::emit_body(p, &names, &mut weights)?),
+        Plan::Int8(p) => (int8::header_notes(p, options.kernels), int8::emit_consts(p), int8::emit_body(p, &names, &mut weights, options.kernels)?),
     };
+    let calls_runtime = matches!(plan, Plan::Int8(_)) && options.kernels == Kernels::CortexM0;
     let sha256 = helpers::sha256_hex(&weights.bytes);
-    let header = emit_header(report, &names, &notes, &weights_file_name(&name), weights.bytes.len(), &sha256);
+    let header = emit_header(report, &names, &notes, &weights_file_name(&name), weights.bytes.len(), &sha256, calls_runtime);
     let common = emit_model_consts(plan.source(), report);
     let metadata = emit_metadata(plan.metadata());
     let weights_file = emit_weights_file(&name, weights.bytes.len(), &sha256);
@@ -210,7 +249,7 @@ pub(crate) fn doc_lines(lines: &[String]) -> TokenStream {
 }
 
 /// The `//!` header: what the module is, from the report, plus the precision's own notes.
-fn emit_header(report: &Report, names: &[String], notes: &[String], weights_file: &str, weights_len: usize, sha256: &str) -> TokenStream {
+fn emit_header(report: &Report, names: &[String], notes: &[String], weights_file: &str, weights_len: usize, sha256: &str, calls_runtime: bool) -> TokenStream {
     use crate::report::thousands;
     let mut lines = vec![
         format!("{} compiled to {} by tinylidar-compile {}: do not edit by hand.", report.model, report.precision, env!("CARGO_PKG_VERSION")),
@@ -260,11 +299,17 @@ fn emit_header(report: &Report, names: &[String], notes: &[String], weights_file
         }
         lines.push(row);
     }
-    lines.extend([
-        String::new(),
-        "Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]".to_string(),
-        "the caller owns (a `static` cell on an MCU keeps it off a small stack).".to_string(),
-    ]);
+    lines.push(String::new());
+    lines.push(if calls_runtime {
+        "Uses `core` and `tinylidar_runtime::kernels` only: no heap, no std, no unsafe here. Call [`predict`]".to_string()
+    } else {
+        "Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]".to_string()
+    });
+    lines.push(if calls_runtime {
+        "with a scan and a [`Scratch`] the caller owns (a `static` cell on an MCU keeps it off a small stack).".to_string()
+    } else {
+        "the caller owns (a `static` cell on an MCU keeps it off a small stack).".to_string()
+    });
     let docs = doc_lines(&lines);
     quote! {
         #docs

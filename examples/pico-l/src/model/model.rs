@@ -4,7 +4,7 @@
 //! - Input: 1081 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 220,686; multiply-accumulates per inference: 1,546,960
 //! - RAM: 7,513 B of scratch (the caller's [`Scratch`]) + 4324 B input + 8 B output (f32), + a 64 B row buffer on the stack
-//! - Flash: 225,064 B of constants plus code; the weight matrices (220,288 B) are in `model.weights.bin` (sha256 `2c27e415aff8914801865fd95312335d8f0f7296ff4a2445f0b38001d60f90cd`), next to this file
+//! - Flash: 225,064 B of constants plus code; the weight matrices (220,288 B) are in `model.weights.bin` (sha256 `84bb895ae0164018c3868ebb74e72f8c207c9301584c66a149033c89b8177b83`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: percentile 99.99 + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 9.420925e-3, zero point -87, then tanh in f32
 //!
@@ -15,6 +15,11 @@
 //! multiplier[c]), max(-shift, 0)))`, where the high multiply rounds to nearest with ties toward +infinity
 //! (`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the
 //! division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.
+//!
+//! Kernels: Cortex-M0 shape. Activations and weights are stored offset-binary (`u = x + 128` as a `u8`),
+//! output channels go in blocks of 8 whose dot products `tinylidar_runtime::kernels::dot_block` computes
+//! (assembly on ARMv6-M), and `sum(x w) = sum(u v) - 128 sum(u) - 128 sum(w)`, the last term folded into
+//! the biases. The bits are those of the portable module.
 //!
 //! Layers:
 //!
@@ -30,8 +35,8 @@
 //! | dense3 | Dense relu | 50 | 10 | 510 | 500 | 620 | 7.040408e-3 | -128 | 7463..7513 | 0..10 | no |
 //! | dense4 | Dense tanh | 10 | 2 | 22 | 20 | 44 | 9.420925e-3 | -87 | 0..10 | 7511..7513 | no |
 //!
-//! Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]
-//! the caller owns (a `static` cell on an MCU keeps it off a small stack).
+//! Uses `core` and `tinylidar_runtime::kernels` only: no heap, no std, no unsafe here. Call [`predict`]
+//! with a scan and a [`Scratch`] the caller owns (a `static` cell on an MCU keeps it off a small stack).
 #![forbid(unsafe_code)]
 #![allow(
     clippy::excessive_precision,
@@ -123,7 +128,7 @@ pub const SPEED_SCALE_MPS: f32 = 8.0;
 /// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
 pub const WEIGHTS_FILE: &str = "model.weights.bin";
 /// sha256 of [`WEIGHTS_FILE`]'s bytes.
-pub const WEIGHTS_SHA256: &str = "2c27e415aff8914801865fd95312335d8f0f7296ff4a2445f0b38001d60f90cd";
+pub const WEIGHTS_SHA256: &str = "84bb895ae0164018c3868ebb74e72f8c207c9301584c66a149033c89b8177b83";
 /// Bytes of [`WEIGHTS_FILE`].
 pub const WEIGHTS_LEN: usize = 220288;
 /// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
@@ -136,7 +141,7 @@ const fn weights(at: usize, len: usize) -> &'static [u8] {
 /// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
 /// fixed at compile time (see the layer table above).
 pub struct Scratch {
-    arena: [i8; ARENA_BYTES],
+    arena: [u8; ARENA_BYTES],
 }
 impl Scratch {
     /// Zeroed scratch; `const` so it can live in a `static`.
@@ -161,7 +166,7 @@ pub fn predict(
         .iter_mut()
         .zip(scan)
     {
-        *q = quantize_input(x);
+        *q = to_offset_binary(quantize_input(x));
     }
     let raw = run(&mut scratch.arena);
     let mut out = [0.0f32; OUTPUT_LEN];
@@ -176,7 +181,13 @@ pub fn predict_quantized(
     scan: &[i8; INPUT_LEN * INPUT_CHANNELS],
     scratch: &mut Scratch,
 ) -> [i8; OUTPUT_LEN] {
-    scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].copy_from_slice(scan);
+    for (q, &x) in scratch
+        .arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS]
+        .iter_mut()
+        .zip(scan)
+    {
+        *q = to_offset_binary(x);
+    }
     run(&mut scratch.arena)
 }
 /// `clamp(round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT, -128, 127)`, rounding half away
@@ -200,7 +211,7 @@ pub fn output_q15(raw: &[i8; OUTPUT_LEN]) -> [i16; OUTPUT_LEN] {
     out
 }
 /// The layers in order, on the arena; returns the int8 outputs.
-fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
+fn run(arena: &mut [u8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
     conv1(arena);
     conv2(arena);
     conv3(arena);
@@ -211,7 +222,9 @@ fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
     dense3(arena);
     dense4(arena);
     let mut raw = [0i8; OUTPUT_LEN];
-    raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]);
+    for (q, &stored) in raw.iter_mut().zip(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]) {
+        *q = from_offset_binary(stored);
+    }
     raw
 }
 const CONV1_IN_LEN: usize = 1081;
@@ -224,17 +237,18 @@ const CONV1_READ_AT: usize = 0;
 const CONV1_WRITE_AT: usize = 1081;
 const CONV1_OUT_CHANNELS: usize = 24;
 const CONV1_ROW_LEN: usize = 10;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV1_WEIGHT_AT: usize = 0;
 static CONV1_WEIGHT: &[u8] = weights(
     CONV1_WEIGHT_AT,
     CONV1_OUT_CHANNELS * CONV1_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
 static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
-    1536, 7646, 84400, 27151, 11166, -75661, 25019, 11115, 21516, 967, 45583, 541, 5197, 28155,
-    42252, 46789, 30933, 8550, 10375, 12347, -17435, -9860, -18305, -1428,
+    896, 94, 48, 143, 30, -13, 59, -21, 140, 71, -113, 925, -179, -5, 12, 69, 85, 102, -121, 59,
+    613, 124, 383, -20,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
@@ -256,6 +270,7 @@ const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV1_CLAMP_MIN: i32 = -128;
 const CONV1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(CONV1_ROW_LEN == CONV1_KERNEL * CONV1_IN_CHANNELS);
 const _: () = assert!(
     (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
     CONV1_IN_LEN
@@ -265,20 +280,30 @@ const _: () = assert!(
     CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= ARENA_BYTES
 );
 /// conv1: Conv1d 1081x1 -> 268x24, k10 s4 d1, relu (ONNX node `sequential_1/conv1d_1/convolution`). Reads arena 0..1081, writes 1081..7513.
-fn conv1(arena: &mut [i8; ARENA_BYTES]) {
+fn conv1(arena: &mut [u8; ARENA_BYTES]) {
     for position in 0..CONV1_OUT_LEN {
         let start = CONV1_READ_AT + position * CONV1_STRIDE * CONV1_IN_CHANNELS;
-        let mut row = [0i8; CONV1_OUT_CHANNELS];
-        let window = &arena[start..start + CONV1_KERNEL * CONV1_IN_CHANNELS];
+        let mut row = [0u8; CONV1_OUT_CHANNELS];
+        let window = &arena[start..start + CONV1_ROW_LEN];
+        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+        let mut sums = [0i32; CONV1_OUT_CHANNELS];
+        let (blocks, _) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
+        for (block, weights) in blocks
+            .iter_mut()
+            .zip(CONV1_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV1_ROW_LEN))
+        {
+            kernels::dot_block(window, weights, block);
+        }
         for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV1_BIAS[c]
-                + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV1_SPLIT_MULTIPLIER[c],
-                CONV1_OUTPUT_ZERO_POINT,
-                CONV1_CLAMP_MIN,
-                CONV1_CLAMP_MAX,
+            let acc = CONV1_BIAS[c] + sums[c] - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    &CONV1_SPLIT_MULTIPLIER[c],
+                    CONV1_OUTPUT_ZERO_POINT,
+                    CONV1_CLAMP_MIN,
+                    CONV1_CLAMP_MAX,
+                ),
             );
         }
         let at = CONV1_WRITE_AT + position * CONV1_OUT_CHANNELS;
@@ -295,18 +320,20 @@ const CONV2_READ_AT: usize = 1081;
 const CONV2_WRITE_AT: usize = 1081;
 const CONV2_OUT_CHANNELS: usize = 36;
 const CONV2_ROW_LEN: usize = 192;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Output channels of the narrower last block.
+const CONV2_LAST_LANES: usize = 4;
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV2_WEIGHT_AT: usize = 240;
 static CONV2_WEIGHT: &[u8] = weights(
     CONV2_WEIGHT_AT,
     CONV2_OUT_CHANNELS * CONV2_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
 static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
-    253054, 249889, 144164, 170945, -51255, -92566, -324832, -49238, 24076, -5597, 167370, 89260,
-    325044, 155247, 470857, -33383, 27332, -142058, -44428, 131440, 177392, 157077, 277331, 132766,
-    198703, -185164, 102680, 124634, 145945, 116112, 185053, -38216, 467820, 141905, 124603, -88133,
+    -386, 545, -220, 577, 457, 106, 32, -86, 140, 291, 202, 44, 180, 239, 201, 409, 708, -234, 372,
+    368, 880, 21, 83, 414, -81, 180, -104, -422, 665, 144, 93, -72, 108, 81, 571, -197,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
@@ -331,6 +358,7 @@ const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
 const CONV2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(CONV2_ROW_LEN == CONV2_KERNEL * CONV2_IN_CHANNELS);
 const _: () = assert!(
     (CONV2_OUT_LEN - 1) * CONV2_STRIDE + (CONV2_KERNEL - 1) * CONV2_DILATION <
     CONV2_IN_LEN
@@ -341,20 +369,38 @@ const _: () = assert!(
 );
 const _: () = assert!(CONV2_OUT_CHANNELS <= CONV2_STRIDE * CONV2_IN_CHANNELS);
 /// conv2: Conv1d 268x24 -> 66x36, k8 s4 d1, relu (ONNX node `sequential_1/conv1d_1_2/convolution`). Reads arena 1081..7513, writes 1081..3457; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels).
-fn conv2(arena: &mut [i8; ARENA_BYTES]) {
+fn conv2(arena: &mut [u8; ARENA_BYTES]) {
     for position in 0..CONV2_OUT_LEN {
         let start = CONV2_READ_AT + position * CONV2_STRIDE * CONV2_IN_CHANNELS;
-        let mut row = [0i8; CONV2_OUT_CHANNELS];
-        let window = &arena[start..start + CONV2_KERNEL * CONV2_IN_CHANNELS];
+        let mut row = [0u8; CONV2_OUT_CHANNELS];
+        let window = &arena[start..start + CONV2_ROW_LEN];
+        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+        let mut sums = [0i32; CONV2_OUT_CHANNELS];
+        let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
+        for (block, weights) in blocks
+            .iter_mut()
+            .zip(CONV2_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV2_ROW_LEN))
+        {
+            kernels::dot_block(window, weights, block);
+        }
+        let (last_block, _) = last.as_chunks_mut::<CONV2_LAST_LANES>();
+        let last_weights = CONV2_WEIGHT
+            .chunks_exact(CHANNEL_BLOCK * CONV2_ROW_LEN)
+            .remainder()
+            .chunks_exact(CONV2_LAST_LANES * CONV2_ROW_LEN);
+        for (block, weights) in last_block.iter_mut().zip(last_weights) {
+            kernels::dot_block(window, weights, block);
+        }
         for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV2_BIAS[c]
-                + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV2_SPLIT_MULTIPLIER[c],
-                CONV2_OUTPUT_ZERO_POINT,
-                CONV2_CLAMP_MIN,
-                CONV2_CLAMP_MAX,
+            let acc = CONV2_BIAS[c] + sums[c] - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    &CONV2_SPLIT_MULTIPLIER[c],
+                    CONV2_OUTPUT_ZERO_POINT,
+                    CONV2_CLAMP_MIN,
+                    CONV2_CLAMP_MAX,
+                ),
             );
         }
         let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
@@ -371,19 +417,19 @@ const CONV3_READ_AT: usize = 1081;
 const CONV3_WRITE_AT: usize = 5977;
 const CONV3_OUT_CHANNELS: usize = 48;
 const CONV3_ROW_LEN: usize = 144;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV3_WEIGHT_AT: usize = 7152;
 static CONV3_WEIGHT: &[u8] = weights(
     CONV3_WEIGHT_AT,
     CONV3_OUT_CHANNELS * CONV3_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
 static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
-    -20744, -14827, -139728, -14749, 86444, -1155, 91291, -96601, 7787, 182745, -8943, 106602,
-    114259, -2067, -194445, 46736, -62579, -38422, -260494, -133602, 74663, 53256, -46995, -33038,
-    -220359, 244729, -132924, -45214, -35309, -21237, 62033, 250704, -140835, 1196, 176824, -2950,
-    -116673, 23585, 84749, -87717, -42583, -44194, -45003, -100546, -39014, 40033, 45152, 65184,
+    -264, 661, -80, 227, 44, 253, -229, 39, 107, 89, 145, 106, 723, 109, -13, 16, 13, -22, 242, 30,
+    -89, 392, 237, 114, -71, -7, -188, -158, 147, -245, -47, -48, -35, -84, 56, 122, 63, 545, 141,
+    91, 41, 222, 181, 62, -358, 353, 864, 32,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
@@ -409,6 +455,7 @@ const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV3_CLAMP_MIN: i32 = -128;
 const CONV3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(CONV3_ROW_LEN == CONV3_KERNEL * CONV3_IN_CHANNELS);
 const _: () = assert!(
     (CONV3_OUT_LEN - 1) * CONV3_STRIDE + (CONV3_KERNEL - 1) * CONV3_DILATION <
     CONV3_IN_LEN
@@ -418,20 +465,30 @@ const _: () = assert!(
     CONV3_WRITE_AT + CONV3_OUT_LEN * CONV3_OUT_CHANNELS <= ARENA_BYTES
 );
 /// conv3: Conv1d 66x36 -> 32x48, k4 s2 d1, relu (ONNX node `sequential_1/conv1d_2_1/convolution`). Reads arena 1081..3457, writes 5977..7513.
-fn conv3(arena: &mut [i8; ARENA_BYTES]) {
+fn conv3(arena: &mut [u8; ARENA_BYTES]) {
     for position in 0..CONV3_OUT_LEN {
         let start = CONV3_READ_AT + position * CONV3_STRIDE * CONV3_IN_CHANNELS;
-        let mut row = [0i8; CONV3_OUT_CHANNELS];
-        let window = &arena[start..start + CONV3_KERNEL * CONV3_IN_CHANNELS];
+        let mut row = [0u8; CONV3_OUT_CHANNELS];
+        let window = &arena[start..start + CONV3_ROW_LEN];
+        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+        let mut sums = [0i32; CONV3_OUT_CHANNELS];
+        let (blocks, _) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
+        for (block, weights) in blocks
+            .iter_mut()
+            .zip(CONV3_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV3_ROW_LEN))
+        {
+            kernels::dot_block(window, weights, block);
+        }
         for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV3_BIAS[c]
-                + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV3_SPLIT_MULTIPLIER[c],
-                CONV3_OUTPUT_ZERO_POINT,
-                CONV3_CLAMP_MIN,
-                CONV3_CLAMP_MAX,
+            let acc = CONV3_BIAS[c] + sums[c] - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    &CONV3_SPLIT_MULTIPLIER[c],
+                    CONV3_OUTPUT_ZERO_POINT,
+                    CONV3_CLAMP_MIN,
+                    CONV3_CLAMP_MAX,
+                ),
             );
         }
         let at = CONV3_WRITE_AT + position * CONV3_OUT_CHANNELS;
@@ -448,21 +505,20 @@ const CONV4_READ_AT: usize = 5977;
 const CONV4_WRITE_AT: usize = 0;
 const CONV4_OUT_CHANNELS: usize = 64;
 const CONV4_ROW_LEN: usize = 144;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV4_WEIGHT_AT: usize = 14064;
 static CONV4_WEIGHT: &[u8] = weights(
     CONV4_WEIGHT_AT,
     CONV4_OUT_CHANNELS * CONV4_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
 static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
-    49547, -106940, 116561, -110808, 92366, -6420, -80858, 164602, 136941, -91677, -18677, -34685,
-    -49617, 106904, 135847, -40652, -104215, 1992, -2325, -165531, 80493, 23259, 117689, -6026,
-    -50260, 83867, 92801, 9086, -122948, 127244, 192258, -15671, 9775, 140258, -137704, 106835,
-    206530, -63834, -181867, 117867, -273098, -181331, 2658, 123065, 159968, 426, -22249, 165402,
-    -96100, -16704, 159502, 93431, 35764, 152585, 178522, 211843, -130494, 44418, -72918, -3967,
-    99973, 14031, -6377, -135366,
+    11, 68, -175, 40, 206, 108, -218, -134, -19, 99, -117, 131, 175, 24, 551, 180, -23, 584, -277,
+    357, 237, 347, 185, 246, -84, 27, 257, 126, 60, 12, -126, -55, -81, -30, 152, -173, -190, -90,
+    -107, 235, 54, 45, 354, 185, -160, -86, 23, 794, -100, 64, -114, 119, 180, 9, 90, -125, -190,
+    258, -86, 1, 133, 79, -105, 58,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
@@ -492,6 +548,7 @@ const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV4_CLAMP_MIN: i32 = -128;
 const CONV4_CLAMP_MAX: i32 = 127;
+const _: () = assert!(CONV4_ROW_LEN == CONV4_KERNEL * CONV4_IN_CHANNELS);
 const _: () = assert!(
     (CONV4_OUT_LEN - 1) * CONV4_STRIDE + (CONV4_KERNEL - 1) * CONV4_DILATION <
     CONV4_IN_LEN
@@ -501,20 +558,30 @@ const _: () = assert!(
     CONV4_WRITE_AT + CONV4_OUT_LEN * CONV4_OUT_CHANNELS <= ARENA_BYTES
 );
 /// conv4: Conv1d 32x48 -> 30x64, k3 s1 d1, relu (ONNX node `sequential_1/conv1d_3_1/convolution`). Reads arena 5977..7513, writes 0..1920.
-fn conv4(arena: &mut [i8; ARENA_BYTES]) {
+fn conv4(arena: &mut [u8; ARENA_BYTES]) {
     for position in 0..CONV4_OUT_LEN {
         let start = CONV4_READ_AT + position * CONV4_STRIDE * CONV4_IN_CHANNELS;
-        let mut row = [0i8; CONV4_OUT_CHANNELS];
-        let window = &arena[start..start + CONV4_KERNEL * CONV4_IN_CHANNELS];
+        let mut row = [0u8; CONV4_OUT_CHANNELS];
+        let window = &arena[start..start + CONV4_ROW_LEN];
+        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+        let mut sums = [0i32; CONV4_OUT_CHANNELS];
+        let (blocks, _) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
+        for (block, weights) in blocks
+            .iter_mut()
+            .zip(CONV4_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV4_ROW_LEN))
+        {
+            kernels::dot_block(window, weights, block);
+        }
         for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV4_BIAS[c]
-                + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV4_SPLIT_MULTIPLIER[c],
-                CONV4_OUTPUT_ZERO_POINT,
-                CONV4_CLAMP_MIN,
-                CONV4_CLAMP_MAX,
+            let acc = CONV4_BIAS[c] + sums[c] - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    &CONV4_SPLIT_MULTIPLIER[c],
+                    CONV4_OUTPUT_ZERO_POINT,
+                    CONV4_CLAMP_MIN,
+                    CONV4_CLAMP_MAX,
+                ),
             );
         }
         let at = CONV4_WRITE_AT + position * CONV4_OUT_CHANNELS;
@@ -531,21 +598,20 @@ const CONV5_READ_AT: usize = 0;
 const CONV5_WRITE_AT: usize = 5721;
 const CONV5_OUT_CHANNELS: usize = 64;
 const CONV5_ROW_LEN: usize = 192;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV5_WEIGHT_AT: usize = 23280;
 static CONV5_WEIGHT: &[u8] = weights(
     CONV5_WEIGHT_AT,
     CONV5_OUT_CHANNELS * CONV5_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
 static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
-    -23621, 147615, 20991, 14202, -68621, -201240, -266289, -152500, -140363, -11204, -24637,
-    -26906, -91475, 95227, -136893, -45086, -20990, -101175, 147948, -8887, -32077, 111841, 8114,
-    -66362, 142963, 78871, 183840, 36961, -15606, 44531, 44308, -33050, -161660, -21772, -183809,
-    289385, 33406, 15777, 38787, -225115, -76616, 35706, -82104, 7877, -40292, -121741, -192132,
-    87993, 112684, 77125, -4860, -235440, 65602, -75755, 10874, 190123, 45777, -5592, -71323,
-    187963, 117166, -95403, -97810, 117765,
+    59, 31, 255, 122, 115, -24, -177, 204, -75, 1340, 67, 230, -211, -5, -189, 98, 898, 713, 364,
+    329, 947, 353, 1074, 326, 627, -105, -96, 97, 10, 243, 20, 102, 132, 116, 255, 233, 1406, 33,
+    259, -91, 568, 122, 72, 325, 156, -141, -132, 185, 172, -59, 388, 80, 578, 405, 122, 43, -47,
+    296, -155, -69, 174, -171, 238, -251,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
@@ -575,6 +641,7 @@ const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV5_CLAMP_MIN: i32 = -128;
 const CONV5_CLAMP_MAX: i32 = 127;
+const _: () = assert!(CONV5_ROW_LEN == CONV5_KERNEL * CONV5_IN_CHANNELS);
 const _: () = assert!(
     (CONV5_OUT_LEN - 1) * CONV5_STRIDE + (CONV5_KERNEL - 1) * CONV5_DILATION <
     CONV5_IN_LEN
@@ -584,20 +651,30 @@ const _: () = assert!(
     CONV5_WRITE_AT + CONV5_OUT_LEN * CONV5_OUT_CHANNELS <= ARENA_BYTES
 );
 /// conv5: Conv1d 30x64 -> 28x64, k3 s1 d1, relu (ONNX node `sequential_1/conv1d_4_1/convolution`). Reads arena 0..1920, writes 5721..7513.
-fn conv5(arena: &mut [i8; ARENA_BYTES]) {
+fn conv5(arena: &mut [u8; ARENA_BYTES]) {
     for position in 0..CONV5_OUT_LEN {
         let start = CONV5_READ_AT + position * CONV5_STRIDE * CONV5_IN_CHANNELS;
-        let mut row = [0i8; CONV5_OUT_CHANNELS];
-        let window = &arena[start..start + CONV5_KERNEL * CONV5_IN_CHANNELS];
+        let mut row = [0u8; CONV5_OUT_CHANNELS];
+        let window = &arena[start..start + CONV5_ROW_LEN];
+        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+        let mut sums = [0i32; CONV5_OUT_CHANNELS];
+        let (blocks, _) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
+        for (block, weights) in blocks
+            .iter_mut()
+            .zip(CONV5_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV5_ROW_LEN))
+        {
+            kernels::dot_block(window, weights, block);
+        }
         for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV5_BIAS[c]
-                + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV5_SPLIT_MULTIPLIER[c],
-                CONV5_OUTPUT_ZERO_POINT,
-                CONV5_CLAMP_MIN,
-                CONV5_CLAMP_MAX,
+            let acc = CONV5_BIAS[c] + sums[c] - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    &CONV5_SPLIT_MULTIPLIER[c],
+                    CONV5_OUTPUT_ZERO_POINT,
+                    CONV5_CLAMP_MIN,
+                    CONV5_CLAMP_MAX,
+                ),
             );
         }
         let at = CONV5_WRITE_AT + position * CONV5_OUT_CHANNELS;
@@ -609,24 +686,24 @@ const DENSE1_READ_AT: usize = 5721;
 const DENSE1_WRITE_AT: usize = 0;
 const DENSE1_OUT_CHANNELS: usize = 100;
 const DENSE1_ROW_LEN: usize = 1792;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Output channels of the narrower last block.
+const DENSE1_LAST_LANES: usize = 4;
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const DENSE1_WEIGHT_AT: usize = 35568;
 static DENSE1_WEIGHT: &[u8] = weights(
     DENSE1_WEIGHT_AT,
     DENSE1_OUT_CHANNELS * DENSE1_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
 static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
-    -52514, -166086, -433394, 370924, 719341, 127191, 256907, -13060, 291997, 255243, -188220,
-    455225, -114689, -316057, -321639, 308549, 229073, -260328, -479027, 457913, -265358, -139370,
-    198638, -412892, -133803, -579903, -214007, 442709, -439375, 39867, -459670, 172849, -103109,
-    186875, 54400, 93457, 191713, -30607, -152187, -828553, 308355, 58431, -485835, 165812, 652981,
-    -50509, 271660, -260645, 57793, 284368, 687189, -38956, -107259, -453621, 201405, -74192,
-    113031, 534752, 236103, -84449, 86205, -69292, 209339, 332803, 218996, -26645, -730263, 148206,
-    276810, 718495, -485923, -21823, -611957, -159516, 446943, -94660, 92505, -207906, 219489,
-    383740, -459673, -376417, -147556, 394080, -11045, -834232, 21581, -346868, -227187, -179251,
-    141934, 160630, -105539, -440869, -437999, -73614, -724428, 260279, -197454, 315650,
+    -34, 314, 142, 876, -531, -809, 523, -260, 797, -245, 68, -71, -257, -25, 153, 197, -47, 408,
+    -819, 441, -14, 150, -658, 164, -43, 65, -247, 469, 561, 699, -1046, -591, 1339, -645, -128,
+    785, 225, 497, 5, -1545, 387, 447, -1483, -76, 309, 691, 556, -805, 193, -176, 341, -172, 1285,
+    523, 701, 176, 1159, -160, -57, -609, 445, 212, 699, -893, 1012, 619, 617, 110, -438, 1311,
+    -547, 65, -757, 228, 1247, 316, -167, 350, 97, 252, -537, -865, -1124, 224, 91, -56, 205, -1140,
+    653, -691, 1006, -138, -67, 603, -367, -270, 436, 311, -462, 386,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
@@ -673,40 +750,60 @@ const _: () = assert!(
     DENSE1_IN_FEATURES <= DENSE1_WRITE_AT
 );
 /// dense1: Dense 1792 -> 100, relu (ONNX node `sequential_1/dense_1/MatMul`). Reads arena 5721..7513, writes 0..100.
-fn dense1(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE1_OUT_CHANNELS {
-        let acc = DENSE1_BIAS[c]
-            + dot_i8(
-                &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
-                &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
-            );
-        arena[DENSE1_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE1_SPLIT_MULTIPLIER[c],
-            DENSE1_OUTPUT_ZERO_POINT,
-            DENSE1_CLAMP_MIN,
-            DENSE1_CLAMP_MAX,
+fn dense1(arena: &mut [u8; ARENA_BYTES]) {
+    let mut row = [0u8; DENSE1_OUT_CHANNELS];
+    let window = &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES];
+    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+    let mut sums = [0i32; DENSE1_OUT_CHANNELS];
+    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
+    for (block, weights) in blocks
+        .iter_mut()
+        .zip(DENSE1_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE1_ROW_LEN))
+    {
+        kernels::dot_block(window, weights, block);
+    }
+    let (last_block, _) = last.as_chunks_mut::<DENSE1_LAST_LANES>();
+    let last_weights = DENSE1_WEIGHT
+        .chunks_exact(CHANNEL_BLOCK * DENSE1_ROW_LEN)
+        .remainder()
+        .chunks_exact(DENSE1_LAST_LANES * DENSE1_ROW_LEN);
+    for (block, weights) in last_block.iter_mut().zip(last_weights) {
+        kernels::dot_block(window, weights, block);
+    }
+    for (c, y) in row.iter_mut().enumerate() {
+        let acc = DENSE1_BIAS[c] + sums[c] - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                &DENSE1_SPLIT_MULTIPLIER[c],
+                DENSE1_OUTPUT_ZERO_POINT,
+                DENSE1_CLAMP_MIN,
+                DENSE1_CLAMP_MAX,
+            ),
         );
     }
+    arena[DENSE1_WRITE_AT..DENSE1_WRITE_AT + DENSE1_OUT_CHANNELS].copy_from_slice(&row);
 }
 const DENSE2_IN_FEATURES: usize = 100;
 const DENSE2_READ_AT: usize = 0;
 const DENSE2_WRITE_AT: usize = 7463;
 const DENSE2_OUT_CHANNELS: usize = 50;
 const DENSE2_ROW_LEN: usize = 100;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Output channels of the narrower last block.
+const DENSE2_LAST_LANES: usize = 2;
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const DENSE2_WEIGHT_AT: usize = 214768;
 static DENSE2_WEIGHT: &[u8] = weights(
     DENSE2_WEIGHT_AT,
     DENSE2_OUT_CHANNELS * DENSE2_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
 static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
-    -27069, 5709, 69930, 85969, -19700, 45535, 245405, -50170, 30741, 39886, -66530, 93658, -9489,
-    39442, -85942, -28976, -56520, 44633, -81175, 18544, 8622, 16849, 76987, 99950, -1204, -19841,
-    -8030, -126242, -118313, -44874, 3159, -100554, 93632, -79380, -77712, -34907, 52803, -101872,
-    6639, 39112, -212200, 49657, -97087, -93935, -137627, 39060, 157911, -50740, -4506, 6449,
+    67, -51, 170, 81, -628, -161, 413, 518, 277, 78, -866, 90, 239, -238, -54, -176, -456, -167,
+    105, 240, -82, 849, -69, 750, 76, 127, 290, 222, -169, -458, -41, 54, 320, -532, 112, -219, 195,
+    -112, 111, 456, -104, -135, 193, -239, -283, 20, -169, -52, 230, 433,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
@@ -744,37 +841,58 @@ const _: () = assert!(
     DENSE2_IN_FEATURES <= DENSE2_WRITE_AT
 );
 /// dense2: Dense 100 -> 50, relu (ONNX node `sequential_1/dense_1_2/MatMul`). Reads arena 0..100, writes 7463..7513.
-fn dense2(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE2_OUT_CHANNELS {
-        let acc = DENSE2_BIAS[c]
-            + dot_i8(
-                &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
-                &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
-            );
-        arena[DENSE2_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE2_SPLIT_MULTIPLIER[c],
-            DENSE2_OUTPUT_ZERO_POINT,
-            DENSE2_CLAMP_MIN,
-            DENSE2_CLAMP_MAX,
+fn dense2(arena: &mut [u8; ARENA_BYTES]) {
+    let mut row = [0u8; DENSE2_OUT_CHANNELS];
+    let window = &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES];
+    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+    let mut sums = [0i32; DENSE2_OUT_CHANNELS];
+    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
+    for (block, weights) in blocks
+        .iter_mut()
+        .zip(DENSE2_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE2_ROW_LEN))
+    {
+        kernels::dot_block(window, weights, block);
+    }
+    let (last_block, _) = last.as_chunks_mut::<DENSE2_LAST_LANES>();
+    let last_weights = DENSE2_WEIGHT
+        .chunks_exact(CHANNEL_BLOCK * DENSE2_ROW_LEN)
+        .remainder()
+        .chunks_exact(DENSE2_LAST_LANES * DENSE2_ROW_LEN);
+    for (block, weights) in last_block.iter_mut().zip(last_weights) {
+        kernels::dot_block(window, weights, block);
+    }
+    for (c, y) in row.iter_mut().enumerate() {
+        let acc = DENSE2_BIAS[c] + sums[c] - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                &DENSE2_SPLIT_MULTIPLIER[c],
+                DENSE2_OUTPUT_ZERO_POINT,
+                DENSE2_CLAMP_MIN,
+                DENSE2_CLAMP_MAX,
+            ),
         );
     }
+    arena[DENSE2_WRITE_AT..DENSE2_WRITE_AT + DENSE2_OUT_CHANNELS].copy_from_slice(&row);
 }
 const DENSE3_IN_FEATURES: usize = 50;
 const DENSE3_READ_AT: usize = 7463;
 const DENSE3_WRITE_AT: usize = 0;
 const DENSE3_OUT_CHANNELS: usize = 10;
 const DENSE3_ROW_LEN: usize = 50;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Output channels of the narrower last block.
+const DENSE3_LAST_LANES: usize = 2;
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const DENSE3_WEIGHT_AT: usize = 219768;
 static DENSE3_WEIGHT: &[u8] = weights(
     DENSE3_WEIGHT_AT,
     DENSE3_OUT_CHANNELS * DENSE3_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
 static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
-    -2403, -6512, -121405, -34691, 95263, 7748, -44010, -18418, 66114, 110240,
+    -483, 16, 323, -259, 159, -60, -106, 142, -62, 160,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
@@ -804,36 +922,57 @@ const _: () = assert!(
     DENSE3_IN_FEATURES <= DENSE3_WRITE_AT
 );
 /// dense3: Dense 50 -> 10, relu (ONNX node `sequential_1/dense_2_1/MatMul`). Reads arena 7463..7513, writes 0..10.
-fn dense3(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE3_OUT_CHANNELS {
-        let acc = DENSE3_BIAS[c]
-            + dot_i8(
-                &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
-                &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
-            );
-        arena[DENSE3_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE3_SPLIT_MULTIPLIER[c],
-            DENSE3_OUTPUT_ZERO_POINT,
-            DENSE3_CLAMP_MIN,
-            DENSE3_CLAMP_MAX,
+fn dense3(arena: &mut [u8; ARENA_BYTES]) {
+    let mut row = [0u8; DENSE3_OUT_CHANNELS];
+    let window = &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES];
+    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+    let mut sums = [0i32; DENSE3_OUT_CHANNELS];
+    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
+    for (block, weights) in blocks
+        .iter_mut()
+        .zip(DENSE3_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE3_ROW_LEN))
+    {
+        kernels::dot_block(window, weights, block);
+    }
+    let (last_block, _) = last.as_chunks_mut::<DENSE3_LAST_LANES>();
+    let last_weights = DENSE3_WEIGHT
+        .chunks_exact(CHANNEL_BLOCK * DENSE3_ROW_LEN)
+        .remainder()
+        .chunks_exact(DENSE3_LAST_LANES * DENSE3_ROW_LEN);
+    for (block, weights) in last_block.iter_mut().zip(last_weights) {
+        kernels::dot_block(window, weights, block);
+    }
+    for (c, y) in row.iter_mut().enumerate() {
+        let acc = DENSE3_BIAS[c] + sums[c] - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                &DENSE3_SPLIT_MULTIPLIER[c],
+                DENSE3_OUTPUT_ZERO_POINT,
+                DENSE3_CLAMP_MIN,
+                DENSE3_CLAMP_MAX,
+            ),
         );
     }
+    arena[DENSE3_WRITE_AT..DENSE3_WRITE_AT + DENSE3_OUT_CHANNELS].copy_from_slice(&row);
 }
 const DENSE4_IN_FEATURES: usize = 10;
 const DENSE4_READ_AT: usize = 0;
 const DENSE4_WRITE_AT: usize = 7511;
 const DENSE4_OUT_CHANNELS: usize = 2;
 const DENSE4_ROW_LEN: usize = 10;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Output channels of the narrower last block.
+const DENSE4_LAST_LANES: usize = 2;
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const DENSE4_WEIGHT_AT: usize = 220268;
 static DENSE4_WEIGHT: &[u8] = weights(
     DENSE4_WEIGHT_AT,
     DENSE4_OUT_CHANNELS * DENSE4_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [-27260, 36911];
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
+static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [132, 47];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [2084349064, 2022686047];
 const DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
@@ -857,45 +996,57 @@ const _: () = assert!(
     DENSE4_IN_FEATURES <= DENSE4_WRITE_AT
 );
 /// dense4: Dense 10 -> 2, tanh (ONNX node `sequential_1/dense_3_1/MatMul`). Reads arena 0..10, writes 7511..7513.
-fn dense4(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE4_OUT_CHANNELS {
-        let acc = DENSE4_BIAS[c]
-            + dot_i8(
-                &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES],
-                &DENSE4_WEIGHT[c * DENSE4_ROW_LEN..][..DENSE4_ROW_LEN],
-            );
-        arena[DENSE4_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE4_SPLIT_MULTIPLIER[c],
-            DENSE4_OUTPUT_ZERO_POINT,
-            DENSE4_CLAMP_MIN,
-            DENSE4_CLAMP_MAX,
+fn dense4(arena: &mut [u8; ARENA_BYTES]) {
+    let mut row = [0u8; DENSE4_OUT_CHANNELS];
+    let window = &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES];
+    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+    let mut sums = [0i32; DENSE4_OUT_CHANNELS];
+    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
+    for (block, weights) in blocks
+        .iter_mut()
+        .zip(DENSE4_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE4_ROW_LEN))
+    {
+        kernels::dot_block(window, weights, block);
+    }
+    let (last_block, _) = last.as_chunks_mut::<DENSE4_LAST_LANES>();
+    let last_weights = DENSE4_WEIGHT
+        .chunks_exact(CHANNEL_BLOCK * DENSE4_ROW_LEN)
+        .remainder()
+        .chunks_exact(DENSE4_LAST_LANES * DENSE4_ROW_LEN);
+    for (block, weights) in last_block.iter_mut().zip(last_weights) {
+        kernels::dot_block(window, weights, block);
+    }
+    for (c, y) in row.iter_mut().enumerate() {
+        let acc = DENSE4_BIAS[c] + sums[c] - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                &DENSE4_SPLIT_MULTIPLIER[c],
+                DENSE4_OUTPUT_ZERO_POINT,
+                DENSE4_CLAMP_MIN,
+                DENSE4_CLAMP_MAX,
+            ),
         );
     }
+    arena[DENSE4_WRITE_AT..DENSE4_WRITE_AT + DENSE4_OUT_CHANNELS].copy_from_slice(&row);
 }
-/// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
-/// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
-/// single i32 running sum of i32 products does not (integer sums are exact in any order).
-const DOT_I8_LANES: usize = 32;
-/// Integer dot product of int8 `x` with int8 weights `w` (stored as bytes): products summed in
-/// i32 (no overflow: |x w| <= 2^14 and rows are far shorter than 2^31 / 2^14).
+use tinylidar_runtime::kernels;
+/// Output channels per block of `kernels::dot_block` (how the weights were packed).
+const CHANNEL_BLOCK: usize = 8;
+const _: () = assert!(CHANNEL_BLOCK == kernels::M0_CHANNEL_BLOCK);
+/// Stored activations and weights are `v + VALUE_OFFSET`, as a `u8`.
+const VALUE_OFFSET: i32 = 128;
+/// `v + 128` as a `u8` is `v`'s bits with the sign bit flipped.
+const SIGN_BIT: u8 = 0x80;
+/// An int8 value as the arena stores it.
 #[inline(always)]
-fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
-    let mut lanes = [0i32; DOT_I8_LANES];
-    let x_chunks = x.chunks_exact(DOT_I8_LANES);
-    let w_chunks = w.chunks_exact(DOT_I8_LANES);
-    let tail: i32 = x_chunks
-        .remainder()
-        .iter()
-        .zip(w_chunks.remainder())
-        .map(|(&a, &b)| a as i32 * b as i8 as i32)
-        .sum();
-    for (xs, ws) in x_chunks.zip(w_chunks) {
-        for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
-            *lane += (a as i16 * b as i8 as i16) as i32;
-        }
-    }
-    lanes.iter().sum::<i32>() + tail
+fn to_offset_binary(v: i8) -> u8 {
+    v as u8 ^ SIGN_BIT
+}
+/// The int8 value of a stored byte.
+#[inline(always)]
+fn from_offset_binary(stored: u8) -> i8 {
+    (stored ^ SIGN_BIT) as i8
 }
 /// Bits of each multiplier piece in [`SplitMultiplier`].
 const SPLIT_PIECE_BITS: u32 = 11;

@@ -1,0 +1,376 @@
+//! The Cortex-M0 shape of an int8 layer ([`super::Kernels::CortexM0`]): the same arithmetic as
+//! [`super::int8`]'s one-dot-product-per-value loops, arranged for a core with 8 low registers and
+//! no multiply-accumulate.
+//!
+//! - Output channels go in blocks of `M0_CHANNEL_BLOCK` (8, then one narrower block for the rest);
+//!   `tinylidar_runtime::kernels::dot_block` computes a block's sums with each input byte loaded
+//!   once ([`pack_weights`] stores a block's weights `[tap][lane]`, the order it reads them).
+//! - Activations in the arena and weights in the weights file are offset-binary (`v + 128` as a
+//!   `u8`), so the kernel's loads are single LDRB instructions. With `u = x + 128`, `v = w + 128`:
+//!   `sum(x w) = sum(u v) - 128 sum(u) - 128 sum(w)`; the last term is folded into the biases at
+//!   compile time ([`folded_biases`]), the middle one is one sum per window shared by every channel.
+//! - Requantization is the portable one, per output value, on the corrected sum; its result is
+//!   stored offset-binary.
+
+use proc_macro2::{Ident, TokenStream};
+use quote::quote;
+
+use super::helpers::{i32_vector, int_literal, usize_literal};
+use super::int8::{describe, emit_requantization, uses_split};
+use super::{const_ident, ident, CodegenError, WeightsFile};
+use crate::ir::Activation;
+use crate::plan::ArenaStep;
+use crate::quantize::{QKind, QLayer, Requantization};
+
+/// Output channels per block: `tinylidar_runtime::kernels::M0_CHANNEL_BLOCK`, which the generated
+/// module also checks at compile time.
+pub const CHANNEL_BLOCK: usize = 8;
+
+/// The offset of offset-binary values: `v + VALUE_OFFSET` is stored as a `u8`.
+pub const VALUE_OFFSET: i32 = 128;
+
+/// A layer's int8 weights `[out_channel][row]` as the kernel reads them: blocks of
+/// [`CHANNEL_BLOCK`] output channels (the last one narrower when the channels do not divide),
+/// `[row][lane]` inside a block, every value offset-binary.
+pub fn pack_weights(weight: &[i8], out_channels: usize, row_len: usize) -> Vec<u8> {
+    let mut packed = Vec::with_capacity(weight.len());
+    for block in (0..out_channels).step_by(CHANNEL_BLOCK) {
+        let lanes = CHANNEL_BLOCK.min(out_channels - block);
+        for tap in 0..row_len {
+            for lane in 0..lanes {
+                packed.push((weight[(block + lane) * row_len + tap] as i32 + VALUE_OFFSET) as u8);
+            }
+        }
+    }
+    packed
+}
+
+/// The biases with the weights' offset folded in: `bias[c] - 128 sum_t w[c][t]`.
+pub fn folded_biases(bias: &[i32], weight: &[i8], row_len: usize) -> Vec<i32> {
+    bias.iter().zip(weight.chunks_exact(row_len)).map(|(&b, row)| b - VALUE_OFFSET * row.iter().map(|&w| w as i32).sum::<i32>()).collect()
+}
+
+/// The header paragraph of a module in this shape.
+pub(super) fn header_notes() -> Vec<String> {
+    vec![
+        String::new(),
+        "Kernels: Cortex-M0 shape. Activations and weights are stored offset-binary (`u = x + 128` as a `u8`),".to_string(),
+        "output channels go in blocks of 8 whose dot products `tinylidar_runtime::kernels::dot_block` computes".to_string(),
+        "(assembly on ARMv6-M), and `sum(x w) = sum(u v) - 128 sum(u) - 128 sum(w)`, the last term folded into".to_string(),
+        "the biases. The bits are those of the portable module.".to_string(),
+    ]
+}
+
+/// The helpers this shape's layers share.
+pub(super) fn emit_helpers() -> TokenStream {
+    let (block, offset) = (usize_literal(CHANNEL_BLOCK), int_literal(VALUE_OFFSET as i64));
+    quote! {
+        use tinylidar_runtime::kernels;
+
+        /// Output channels per block of `kernels::dot_block` (how the weights were packed).
+        const CHANNEL_BLOCK: usize = #block;
+        const _: () = assert!(CHANNEL_BLOCK == kernels::M0_CHANNEL_BLOCK);
+        /// Stored activations and weights are `v + VALUE_OFFSET`, as a `u8`.
+        const VALUE_OFFSET: i32 = #offset;
+        /// `v + 128` as a `u8` is `v`'s bits with the sign bit flipped.
+        const SIGN_BIT: u8 = 0x80;
+
+        /// An int8 value as the arena stores it.
+        #[inline(always)]
+        fn to_offset_binary(v: i8) -> u8 {
+            v as u8 ^ SIGN_BIT
+        }
+
+        /// A layer's input and output, `read_len` bytes from `read_at` and `write_len` from
+        /// `write_at`, for regions that do not overlap (the plan's rule for layers not in place;
+        /// each layer asserts its bounds at compile time).
+        #[inline(always)]
+        fn regions(arena: &mut [u8; ARENA_BYTES], read_at: usize, read_len: usize, write_at: usize, write_len: usize) -> (&[u8], &mut [u8]) {
+            if read_at < write_at {
+                let (low, high) = arena.split_at_mut(write_at);
+                (&low[read_at..read_at + read_len], &mut high[..write_len])
+            } else {
+                let (low, high) = arena.split_at_mut(read_at);
+                (&high[..read_len], &mut low[write_at..write_at + write_len])
+            }
+        }
+
+        /// The int8 value of a stored byte.
+        #[inline(always)]
+        fn from_offset_binary(stored: u8) -> i8 {
+            (stored ^ SIGN_BIT) as i8
+        }
+    }
+}
+
+/// How a layer's channels are requantized in the blocked loop: the per-channel arrays, the names
+/// their entries are bound to (references), and the call on `acc` that uses them.
+struct ChannelRequant {
+    arrays: Vec<Ident>,
+    bindings: Vec<Ident>,
+    call: TokenStream,
+}
+
+fn channel_requant(layer: &QLayer, name: &str) -> ChannelRequant {
+    let [zero_point, clamp_min, clamp_max] = ["OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX"].map(|what| const_ident(name, what));
+    let limits = quote! { #zero_point, #clamp_min, #clamp_max };
+    let (arrays, bindings, call) = match layer.requantization {
+        Requantization::Gemmlowp if uses_split(layer) => {
+            (vec!["SPLIT_MULTIPLIER"], vec!["split"], quote! { requantize_split(acc, split, #limits) })
+        }
+        Requantization::Gemmlowp => (vec!["MULTIPLIER", "SHIFT"], vec!["multiplier", "shift"], quote! { requantize(acc, *multiplier, *shift, #limits) }),
+        Requantization::RoundedDouble => {
+            (vec!["SCALE_MANTISSA", "SCALE_SHIFT"], vec!["mantissa", "shift"], quote! { requantize_f64(acc, *mantissa, *shift, #limits) })
+        }
+    };
+    ChannelRequant { arrays: arrays.into_iter().map(|a| const_ident(name, a)).collect(), bindings: bindings.into_iter().map(ident).collect(), call }
+}
+
+/// The blocks of one output row: `outputs` (a `&mut [u8]` of the row) from `window`, each block's
+/// sums from the kernel, each channel corrected for the offsets, requantized and stored
+/// offset-binary.
+fn emit_row(layer: &QLayer, name: &str) -> TokenStream {
+    let [weight, bias, row_len, last_lanes] = ["WEIGHT", "BIAS", "ROW_LEN", "LAST_LANES"].map(|what| const_ident(name, what));
+    let requant = channel_requant(layer, name);
+    let call = &requant.call;
+    // `BLOCKS.chunks_exact(N).zip(..)` over the outputs, weights, biases and requantization arrays
+    // of a block, and the matching `(((ys, weights), biases), ..)` pattern; then per channel.
+    let block_iter = |lanes: &TokenStream, rest: bool| {
+        let remainder = |chunks: TokenStream| if rest { quote! { #chunks.into_remainder() } } else { chunks };
+        let remainder_ref = |chunks: TokenStream| if rest { quote! { #chunks.remainder() } } else { chunks };
+        let rows = remainder(quote! { outputs.chunks_exact_mut(CHANNEL_BLOCK) });
+        let weights = remainder_ref(quote! { #weight.chunks_exact(CHANNEL_BLOCK * #row_len) });
+        let biases = remainder_ref(quote! { #bias.chunks_exact(CHANNEL_BLOCK) });
+        let (mut blocks, mut pattern) = if rest {
+            // The narrower last block: one chunk of each remainder.
+            (
+                quote! { #rows.chunks_exact_mut(#lanes).zip(#weights.chunks_exact(#lanes * #row_len)).zip(#biases.chunks_exact(#lanes)) },
+                quote! { ((ys, weights), biases) },
+            )
+        } else {
+            (quote! { #rows.zip(#weights).zip(#biases) }, quote! { ((ys, weights), biases) })
+        };
+        let sums_array = if rest { quote! { last_sums } } else { quote! { sums } };
+        let (mut channels, mut channel_pattern) = (quote! { ys.iter_mut().zip(&#sums_array).zip(biases) }, quote! { ((y, sum), bias) });
+        for (array, binding) in requant.arrays.iter().zip(&requant.bindings) {
+            let slices = ident(&format!("{binding}s"));
+            let chunks = remainder_ref(quote! { #array.chunks_exact(CHANNEL_BLOCK) });
+            blocks = if rest { quote! { #blocks.zip(#chunks.chunks_exact(#lanes)) } } else { quote! { #blocks.zip(#chunks) } };
+            pattern = quote! { (#pattern, #slices) };
+            channels = quote! { #channels.zip(#slices) };
+            channel_pattern = quote! { (#channel_pattern, #binding) };
+        }
+        quote! {
+            for #pattern in #blocks {
+                kernels::dot_block(window, weights, &mut #sums_array);
+                for #channel_pattern in #channels {
+                    let acc = bias + sum - input_offset;
+                    *y = to_offset_binary(#call);
+                }
+            }
+        }
+    };
+    let full = block_iter(&quote! { CHANNEL_BLOCK }, false);
+    let last = (layer.kind.out_channels() % CHANNEL_BLOCK != 0).then(|| {
+        let body = block_iter(&quote! { #last_lanes }, true);
+        quote! {
+            // The narrower last block.
+            let mut last_sums = [0i32; #last_lanes];
+            #body
+        }
+    });
+    quote! {
+        // sum(x w) = sum(u v) - VALUE_OFFSET sum(u) - VALUE_OFFSET sum(w); the last term is in the biases.
+        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+        let mut sums = [0i32; CHANNEL_BLOCK];
+        #full
+        #last
+    }
+}
+
+pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: &mut WeightsFile) -> Result<TokenStream, CodegenError> {
+    let function = ident(name);
+    let [read_at, write_at, weight, weight_at, bias, zero_point, clamp_min, clamp_max, out_channels, row_len, last_lanes] =
+        ["READ_AT", "WRITE_AT", "WEIGHT", "WEIGHT_AT", "BIAS", "OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS", "ROW_LEN", "LAST_LANES"]
+            .map(|what| const_ident(name, what));
+    let channels = layer.kind.out_channels();
+    let row = layer.kind.row_len();
+    let [read_v, write_v, channels_v, row_v] = [step.reads.offset, step.writes.offset, channels, row].map(usize_literal);
+    let at = usize_literal(weights.push_bytes(&pack_weights(&layer.weight, channels, row)));
+    let biases = i32_vector(&folded_biases(&layer.bias, &layer.weight, row));
+    let (requant_consts, _) = emit_requantization(layer, name)?;
+    let zero_v = int_literal(layer.output.zero_point as i64);
+    let [min_v, max_v] = [layer.clamp.0, layer.clamp.1].map(|v| int_literal(v as i64));
+    let clamp_doc = if layer.activation == Activation::Relu { " Output clamp: the fused ReLU (the zero point) and int8's top." } else { " Output clamp: int8's range." };
+    let last_const = (channels % CHANNEL_BLOCK != 0).then(|| {
+        let lanes = usize_literal(channels % CHANNEL_BLOCK);
+        quote! {
+            /// Output channels of the narrower last block.
+            const #last_lanes: usize = #lanes;
+        }
+    });
+    let row_body = emit_row(layer, name);
+    let common = quote! {
+        const #read_at: usize = #read_v;
+        const #write_at: usize = #write_v;
+        const #out_channels: usize = #channels_v;
+        const #row_len: usize = #row_v;
+        #last_const
+        /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+        /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
+        const #weight_at: usize = #at;
+        static #weight: &[u8] = weights(#weight_at, #out_channels * #row_len);
+        /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+        /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
+        static #bias: [i32; #out_channels] = #biases;
+        #requant_consts
+        const #zero_point: i32 = #zero_v;
+        #[doc = #clamp_doc]
+        const #clamp_min: i32 = #min_v;
+        const #clamp_max: i32 = #max_v;
+    };
+    Ok(match layer.kind {
+        QKind::Conv1d { in_len, in_channels, kernel, stride, dilation, .. } => {
+            let [in_len_c, in_channels_c, out_len_c, kernel_c, stride_c, dilation_c] =
+                ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
+            let [in_len_v, in_channels_v, out_len_v, kernel_v, stride_v, dilation_v] =
+                [in_len, in_channels, layer.kind.out_len(), kernel, stride, dilation].map(usize_literal);
+            let doc = format!(
+                " {name}: {}, {} (ONNX node `{}`). Reads arena {}..{}, writes {}..{}{}.",
+                describe(layer),
+                layer.activation.name(),
+                layer.name,
+                step.reads.offset,
+                step.reads.end(),
+                step.writes.offset,
+                step.writes.end(),
+                if step.in_place {
+                    "; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels)"
+                } else {
+                    ""
+                }
+            );
+            let window = |input: TokenStream, start: TokenStream| {
+                if dilation == 1 {
+                    quote! { let window = &#input[#start..#start + #row_len]; }
+                } else {
+                    quote! {
+                        // Dilated taps are not contiguous: gather them so the kernel reads one row.
+                        let mut gathered = [0u8; #row_len];
+                        for (tap, taps) in gathered.chunks_exact_mut(#in_channels_c).enumerate() {
+                            let at = #start + tap * #dilation_c * #in_channels_c;
+                            taps.copy_from_slice(&#input[at..at + #in_channels_c]);
+                        }
+                        let window = &gathered[..];
+                    }
+                }
+            };
+            let body = if step.in_place {
+                let window = window(quote! { arena }, quote! { start });
+                quote! {
+                    const _: () = assert!(#out_channels <= #stride_c * #in_channels_c);
+
+                    #[doc = #doc]
+                    fn #function(arena: &mut [u8; ARENA_BYTES]) {
+                        for position in 0..#out_len_c {
+                            let start = #read_at + position * #stride_c * #in_channels_c;
+                            // The whole output row is computed before it is stored (see the in-place rule).
+                            let mut row = [0u8; #out_channels];
+                            let outputs = &mut row[..];
+                            #window
+                            #row_body
+                            let at = #write_at + position * #out_channels;
+                            arena[at..at + #out_channels].copy_from_slice(&row);
+                        }
+                    }
+                }
+            } else {
+                let window = window(quote! { input }, quote! { start });
+                quote! {
+                    // Input and output regions are disjoint (the plan's rule for a layer not in place).
+                    const _: () = assert!(#write_at + #out_len_c * #out_channels <= #read_at || #read_at + #in_len_c * #in_channels_c <= #write_at);
+
+                    #[doc = #doc]
+                    fn #function(arena: &mut [u8; ARENA_BYTES]) {
+                        let (input, output) = regions(arena, #read_at, #in_len_c * #in_channels_c, #write_at, #out_len_c * #out_channels);
+                        for (position, outputs) in output.chunks_exact_mut(#out_channels).enumerate() {
+                            let start = position * #stride_c * #in_channels_c;
+                            #window
+                            #row_body
+                        }
+                    }
+                }
+            };
+            quote! {
+                const #in_len_c: usize = #in_len_v;
+                const #in_channels_c: usize = #in_channels_v;
+                const #out_len_c: usize = #out_len_v;
+                const #kernel_c: usize = #kernel_v;
+                const #stride_c: usize = #stride_v;
+                const #dilation_c: usize = #dilation_v;
+                #common
+                const _: () = assert!(#row_len == #kernel_c * #in_channels_c);
+                // Valid padding: the last window ends inside the input; both regions fit the arena.
+                const _: () = assert!((#out_len_c - 1) * #stride_c + (#kernel_c - 1) * #dilation_c < #in_len_c);
+                const _: () = assert!(#read_at + #in_len_c * #in_channels_c <= ARENA_BYTES);
+                const _: () = assert!(#write_at + #out_len_c * #out_channels <= ARENA_BYTES);
+                #body
+            }
+        }
+        QKind::Dense { in_features, .. } => {
+            let in_features_c = const_ident(name, "IN_FEATURES");
+            let in_v = usize_literal(in_features);
+            let doc = format!(
+                " {name}: {}, {} (ONNX node `{}`). Reads arena {}..{}, writes {}..{}.",
+                describe(layer),
+                layer.activation.name(),
+                layer.name,
+                step.reads.offset,
+                step.reads.end(),
+                step.writes.offset,
+                step.writes.end()
+            );
+            quote! {
+                const #in_features_c: usize = #in_v;
+                #common
+                const _: () = assert!(#row_len == #in_features_c);
+                const _: () = assert!(#read_at + #in_features_c <= ARENA_BYTES && #write_at + #out_channels <= ARENA_BYTES);
+                // Input and output regions are disjoint (a dense output reads all of its input).
+                const _: () = assert!(#write_at + #out_channels <= #read_at || #read_at + #in_features_c <= #write_at);
+
+                #[doc = #doc]
+                fn #function(arena: &mut [u8; ARENA_BYTES]) {
+                    let (window, outputs) = regions(arena, #read_at, #in_features_c, #write_at, #out_channels);
+                    #row_body
+                }
+            }
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn packed_blocks_hold_each_tap_of_their_lanes_in_order() {
+        // 10 channels (a block of 8 and one of 2), rows of 3: w[c][t] = 10 c + t.
+        let weight: Vec<i8> = (0..10).flat_map(|c| (0..3).map(move |t| (10 * c + t) as i8)).collect();
+        let packed = pack_weights(&weight, 10, 3);
+        assert_eq!(packed.len(), 30);
+        let stored = |c: i32, t: i32| (10 * c + t + VALUE_OFFSET) as u8;
+        assert_eq!(&packed[..8], &(0..8).map(|c| stored(c, 0)).collect::<Vec<_>>()[..]);
+        assert_eq!(&packed[8..16], &(0..8).map(|c| stored(c, 1)).collect::<Vec<_>>()[..]);
+        assert_eq!(&packed[24..], &[stored(8, 0), stored(9, 0), stored(8, 1), stored(9, 1), stored(8, 2), stored(9, 2)]);
+    }
+
+    #[test]
+    fn folding_the_weight_offset_keeps_every_dot_product() {
+        let (x, w, bias) = ([-128i8, -3, 0, 5, 127], [127i8, -127, 2, -1, 64], 1000);
+        let exact = bias + x.iter().zip(&w).map(|(&a, &b)| a as i32 * b as i32).sum::<i32>();
+        let folded = folded_biases(&[bias], &w, w.len())[0];
+        let (u, v): (Vec<i32>, Vec<i32>) = (x.iter().map(|&a| a as i32 + VALUE_OFFSET).collect(), w.iter().map(|&b| b as i32 + VALUE_OFFSET).collect());
+        let uv: i32 = u.iter().zip(&v).map(|(a, b)| a * b).sum();
+        assert_eq!(folded + uv - VALUE_OFFSET * u.iter().sum::<i32>(), exact);
+    }
+}
