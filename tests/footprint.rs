@@ -128,9 +128,10 @@ const PROFILES: &[(&str, &str, &str)] = &[
 
 /// Limits asserted below, with their reasons.
 ///
-/// Code (`.text` + `.ARM.exidx`) of each firmware, by opt-level. Measured (rustc 1.95, fat LTO):
-/// int8 5356 B ("s"), 5626 B ("z"), 9066 B (3); int8_q15 some 20-40 B more; f32 8060 / 8320 /
-/// 11856 B (soft-float from compiler-builtins: about 2.1 KB more). The limits leave 35-60 %
+/// Code (`.text` + `.ARM.exidx`) of each firmware, by opt-level. Measured (rustc 1.95, fat LTO,
+/// the Cortex-M0 shape with its assembly kernels): int8 5514 B ("s"), 6832 B ("z"), 8870 B (3);
+/// int8_q15 some 20-40 B more; f32 8336 / 9616 / 11556 B (soft-float from compiler-builtins: about
+/// 2.7 KB more). The limits leave 35-60 %
 /// margin for codegen and toolchain changes while still catching a blow-up (say, a layer
 /// unrolled, or a second copy of the layer loops).
 fn code_limit(firmware: &str, opt_level: &str) -> usize {
@@ -143,9 +144,9 @@ fn code_limit(firmware: &str, opt_level: &str) -> usize {
 }
 
 /// Worst-case stack of one call of an entry point (its wrapper and everything below it).
-/// Measured: `predict_quantized` 528 B ("s"), 520 B ("z"), 712 B (3); `predict` 572 / 540 /
-/// 780 B. The inlined layers' frame (the 64 B row buffer, `dot_i8`'s 32 i32 lanes, spills)
-/// dominates, then memcpy or the soft-float chain. 1 KiB leaves at least 30 % margin and is
+/// Measured: `predict_quantized` 632 B ("s"), 696 B ("z"), 664 B (3); `predict` 676 / 748 /
+/// 732 B. The inlined layers' frame (the 64 B row buffer, a row of block sums, spills) dominates,
+/// then the assembly kernels' 40-56 B or the soft-float chain. 1 KiB leaves at least 30 % margin and is
 /// still tiny next to the RP2040's 264 KiB (the 7.5 KB arena is the caller's `Scratch`, not
 /// stack).
 const STACK_LIMIT: usize = 1024;
@@ -317,8 +318,9 @@ fn int8_tinylidarnet_l_flash_footprint_and_stack_bound_on_thumbv6m() {
                     // The prologue bound is what bounds the functions without LLVM sizes: it must
                     // never be below LLVM's own number where both exist.
                     (Some(l), Some(p)) if p < l => fail(format!("prologue bound {p} B < LLVM's frame {l} B in {name}")),
-                    // Only the precompiled sysroot may lack LLVM's size: the firmware and the
-                    // generated module are compiled with -Z emit-stack-sizes.
+                    // Only the precompiled sysroot and the runtime's assembly may lack LLVM's
+                    // size: the firmware and the generated module are compiled with
+                    // -Z emit-stack-sizes.
                     (None, _) if !is_precompiled(name) => fail(format!("no .stack_sizes entry for {name}")),
                     _ => {}
                 }
@@ -352,7 +354,13 @@ fn is_runtime_library(name: &str) -> bool {
 /// Code that comes precompiled from the sysroot (`core`, compiler-builtins), so without
 /// `-Z emit-stack-sizes`. Generic `core` code instantiated in the firmware is compiled with it.
 fn is_precompiled(name: &str) -> bool {
-    is_runtime_library(name) || name.starts_with("core::")
+    is_runtime_library(name) || name.starts_with("core::") || is_assembly(name)
+}
+
+/// tinylidar-runtime's Thumb-1 kernels (`kernels::cortex_m0`): hand-written assembly, which LLVM
+/// gives no stack size, so their prologue bound (every SP decrement in them) bounds them.
+fn is_assembly(name: &str) -> bool {
+    name.starts_with("tinylidar_m0_")
 }
 
 fn write_firmware_crate(crate_dir: &Path) {

@@ -96,7 +96,9 @@ struct CompileArgs {
     out: Option<PathBuf>,
     /// Write a complete crate instead of a module: the template `targets/<TARGET>/` with the
     /// generated module as its model, into the folder --out (e.g. `--target host`: a binary that runs
-    /// the model on a recording and prints the commands).
+    /// the model on a recording and prints the commands). `pico` and `qemu-m0` get the Cortex-M0
+    /// int8 loops (channel-blocked, calling tinylidar-runtime's assembly kernel); the others the
+    /// portable ones.
     #[arg(long, requires = "out")]
     target: Option<String>,
     /// With --target: the tinylidar source tree holding the templates and the crates they depend on

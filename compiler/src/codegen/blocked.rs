@@ -126,65 +126,79 @@ fn channel_requant(layer: &QLayer, name: &str) -> ChannelRequant {
     ChannelRequant { arrays: arrays.into_iter().map(|a| const_ident(name, a)).collect(), bindings: bindings.into_iter().map(ident).collect(), call }
 }
 
-/// The blocks of one output row: `outputs` (a `&mut [u8]` of the row) from `window`, each block's
-/// sums from the kernel, each channel corrected for the offsets, requantized and stored
+/// One output row: `outputs` (a `&mut [u8]` of the row) from `window`. The whole blocks of
+/// [`CHANNEL_BLOCK`] channels come from one kernel call (which also sums the window), the narrower
+/// last block from another; then each channel is corrected for the offsets, requantized and stored
 /// offset-binary.
 fn emit_row(layer: &QLayer, name: &str) -> TokenStream {
-    let [weight, bias, row_len, last_lanes] = ["WEIGHT", "BIAS", "ROW_LEN", "LAST_LANES"].map(|what| const_ident(name, what));
+    let [weight, bias, row_len, blocks, last_lanes] = ["WEIGHT", "BIAS", "ROW_LEN", "BLOCKS", "LAST_LANES"].map(|what| const_ident(name, what));
     let requant = channel_requant(layer, name);
     let call = &requant.call;
-    // `BLOCKS.chunks_exact(N).zip(..)` over the outputs, weights, biases and requantization arrays
-    // of a block, and the matching `(((ys, weights), biases), ..)` pattern; then per channel.
-    let block_iter = |lanes: &TokenStream, rest: bool| {
-        let remainder = |chunks: TokenStream| if rest { quote! { #chunks.into_remainder() } } else { chunks };
-        let remainder_ref = |chunks: TokenStream| if rest { quote! { #chunks.remainder() } } else { chunks };
-        let rows = remainder(quote! { outputs.chunks_exact_mut(CHANNEL_BLOCK) });
-        let weights = remainder_ref(quote! { #weight.chunks_exact(CHANNEL_BLOCK * #row_len) });
-        let biases = remainder_ref(quote! { #bias.chunks_exact(CHANNEL_BLOCK) });
-        let (mut blocks, mut pattern) = if rest {
-            // The narrower last block: one chunk of each remainder.
-            (
-                quote! { #rows.chunks_exact_mut(#lanes).zip(#weights.chunks_exact(#lanes * #row_len)).zip(#biases.chunks_exact(#lanes)) },
-                quote! { ((ys, weights), biases) },
-            )
-        } else {
-            (quote! { #rows.zip(#weights).zip(#biases) }, quote! { ((ys, weights), biases) })
+    // `outputs.iter_mut().zip(sums).zip(BIAS.iter()).zip(SPLIT_MULTIPLIER.iter())` from channel
+    // `first` on, and its pattern `(((y, sum), bias), split)`.
+    let channels = |sums: TokenStream, first: Option<TokenStream>| {
+        let from = |array: TokenStream| match &first {
+            Some(first) => quote! { #array.iter().skip(#first) },
+            None => quote! { #array.iter() },
         };
-        let sums_array = if rest { quote! { last_sums } } else { quote! { sums } };
-        let (mut channels, mut channel_pattern) = (quote! { ys.iter_mut().zip(&#sums_array).zip(biases) }, quote! { ((y, sum), bias) });
+        let outputs = match &first {
+            Some(first) => quote! { outputs.iter_mut().skip(#first) },
+            None => quote! { outputs.iter_mut() },
+        };
+        let biases = from(quote! { #bias });
+        let (mut iter, mut pattern) = (quote! { #outputs.zip(#sums).zip(#biases) }, quote! { ((y, sum), bias) });
         for (array, binding) in requant.arrays.iter().zip(&requant.bindings) {
-            let slices = ident(&format!("{binding}s"));
-            let chunks = remainder_ref(quote! { #array.chunks_exact(CHANNEL_BLOCK) });
-            blocks = if rest { quote! { #blocks.zip(#chunks.chunks_exact(#lanes)) } } else { quote! { #blocks.zip(#chunks) } };
-            pattern = quote! { (#pattern, #slices) };
-            channels = quote! { #channels.zip(#slices) };
-            channel_pattern = quote! { (#channel_pattern, #binding) };
+            let entries = from(quote! { #array });
+            iter = quote! { #iter.zip(#entries) };
+            pattern = quote! { (#pattern, #binding) };
         }
         quote! {
-            for #pattern in #blocks {
-                kernels::dot_block(window, weights, &mut #sums_array);
-                for #channel_pattern in #channels {
-                    let acc = bias + sum - input_offset;
-                    *y = to_offset_binary(#call);
-                }
+            for #pattern in #iter {
+                let acc = bias + sum - input_offset;
+                *y = to_offset_binary(#call);
             }
         }
     };
-    let full = block_iter(&quote! { CHANNEL_BLOCK }, false);
-    let last = (layer.kind.out_channels() % CHANNEL_BLOCK != 0).then(|| {
-        let body = block_iter(&quote! { #last_lanes }, true);
+    let whole = layer.kind.out_channels() / CHANNEL_BLOCK;
+    let last = layer.kind.out_channels() % CHANNEL_BLOCK;
+    let input_offset = if whole > 0 {
+        quote! { let input_offset = VALUE_OFFSET * kernels::dot_blocks(window, #weight, &mut sums); }
+    } else {
+        quote! { let input_offset = VALUE_OFFSET * kernels::sum_u8(window); }
+    };
+    let whole_blocks = (whole > 0).then(|| {
+        let requantize = channels(quote! { sums.as_flattened() }, None);
+        quote! {
+            let mut sums = [[0i32; CHANNEL_BLOCK]; #blocks];
+            // sum(x w) = sum(u v) - VALUE_OFFSET sum(u) - VALUE_OFFSET sum(w); the last term is in the biases.
+            #input_offset
+            #requantize
+        }
+    });
+    let last_block = (last > 0).then(|| {
+        let first = (whole > 0).then(|| quote! { #blocks * CHANNEL_BLOCK });
+        let requantize = channels(quote! { &last_sums }, first.clone());
+        let weights = match &first {
+            Some(first) => quote! { #weight.get(#first * #row_len..).unwrap_or(&[]) },
+            None => quote! { #weight },
+        };
+        let offset = (whole == 0).then(|| {
+            quote! {
+                // sum(x w) = sum(u v) - VALUE_OFFSET sum(u) - VALUE_OFFSET sum(w); the last term is in the biases.
+                #input_offset
+            }
+        });
         quote! {
             // The narrower last block.
+            #offset
             let mut last_sums = [0i32; #last_lanes];
-            #body
+            kernels::dot_block(window, #weights, &mut last_sums);
+            #requantize
         }
     });
     quote! {
-        // sum(x w) = sum(u v) - VALUE_OFFSET sum(u) - VALUE_OFFSET sum(w); the last term is in the biases.
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CHANNEL_BLOCK];
-        #full
-        #last
+        #whole_blocks
+        #last_block
     }
 }
 
@@ -202,6 +216,13 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
     let zero_v = int_literal(layer.output.zero_point as i64);
     let [min_v, max_v] = [layer.clamp.0, layer.clamp.1].map(|v| int_literal(v as i64));
     let clamp_doc = if layer.activation == Activation::Relu { " Output clamp: the fused ReLU (the zero point) and int8's top." } else { " Output clamp: int8's range." };
+    let blocks = const_ident(name, "BLOCKS");
+    let blocks_const = (channels >= CHANNEL_BLOCK).then(|| {
+        quote! {
+            /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+            const #blocks: usize = #out_channels / CHANNEL_BLOCK;
+        }
+    });
     let last_const = (channels % CHANNEL_BLOCK != 0).then(|| {
         let lanes = usize_literal(channels % CHANNEL_BLOCK);
         quote! {
@@ -215,6 +236,7 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
         const #write_at: usize = #write_v;
         const #out_channels: usize = #channels_v;
         const #row_len: usize = #row_v;
+        #blocks_const
         #last_const
         /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
         /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.

@@ -5,7 +5,8 @@
 //! `emit_*` function per construct; numbers become tokens only in [`helpers`]. What is common to
 //! both precisions (the doc header, the model constants, the metadata, the weights file) is emitted
 //! here; [`fp32`] and [`int8`] emit their scratch, entry points, layers and kernels. The module uses
-//! `core` only (no alloc, no std, no unsafe) and runs fixed-shape loops whose bounds are named
+//! `core` only (no alloc, no std, no unsafe; the Cortex-M0 shape, [`blocked`], also calls
+//! `tinylidar_runtime::kernels`) and runs fixed-shape loops whose bounds are named
 //! constants.
 //!
 //! Weight matrices live in a sibling file (`<module>.weights.bin`, see [`Module::weights`]) that the

@@ -220,6 +220,8 @@ const DENSE1_READ_AT: usize = 0;
 const DENSE1_WRITE_AT: usize = 1081;
 const DENSE1_OUT_CHANNELS: usize = 256;
 const DENSE1_ROW_LEN: usize = 1081;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const DENSE1_BLOCKS: usize = DENSE1_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const DENSE1_WEIGHT_AT: usize = 0;
@@ -331,28 +333,25 @@ fn dense1(arena: &mut [u8; ARENA_BYTES]) {
         DENSE1_WRITE_AT,
         DENSE1_OUT_CHANNELS,
     );
-    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; CHANNEL_BLOCK];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .zip(DENSE1_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE1_ROW_LEN))
-        .zip(DENSE1_BIAS.chunks_exact(CHANNEL_BLOCK))
-        .zip(DENSE1_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE1_BLOCKS];
+    let input_offset = VALUE_OFFSET
+        * kernels::dot_blocks(window, DENSE1_WEIGHT, &mut sums);
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .zip(sums.as_flattened())
+        .zip(DENSE1_BIAS.iter())
+        .zip(DENSE1_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, &mut sums);
-        for (((y, sum), bias), split) in ys.iter_mut().zip(&sums).zip(biases).zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE1_OUTPUT_ZERO_POINT,
-                    DENSE1_CLAMP_MIN,
-                    DENSE1_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE1_OUTPUT_ZERO_POINT,
+                DENSE1_CLAMP_MIN,
+                DENSE1_CLAMP_MAX,
+            ),
+        );
     }
 }
 const DENSE2_IN_FEATURES: usize = 256;
@@ -360,6 +359,8 @@ const DENSE2_READ_AT: usize = 1081;
 const DENSE2_WRITE_AT: usize = 0;
 const DENSE2_OUT_CHANNELS: usize = 256;
 const DENSE2_ROW_LEN: usize = 256;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const DENSE2_BLOCKS: usize = DENSE2_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const DENSE2_WEIGHT_AT: usize = 276736;
@@ -466,28 +467,25 @@ fn dense2(arena: &mut [u8; ARENA_BYTES]) {
         DENSE2_WRITE_AT,
         DENSE2_OUT_CHANNELS,
     );
-    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; CHANNEL_BLOCK];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .zip(DENSE2_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE2_ROW_LEN))
-        .zip(DENSE2_BIAS.chunks_exact(CHANNEL_BLOCK))
-        .zip(DENSE2_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE2_BLOCKS];
+    let input_offset = VALUE_OFFSET
+        * kernels::dot_blocks(window, DENSE2_WEIGHT, &mut sums);
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .zip(sums.as_flattened())
+        .zip(DENSE2_BIAS.iter())
+        .zip(DENSE2_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, &mut sums);
-        for (((y, sum), bias), split) in ys.iter_mut().zip(&sums).zip(biases).zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE2_OUTPUT_ZERO_POINT,
-                    DENSE2_CLAMP_MIN,
-                    DENSE2_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE2_OUTPUT_ZERO_POINT,
+                DENSE2_CLAMP_MIN,
+                DENSE2_CLAMP_MAX,
+            ),
+        );
     }
 }
 const DENSE3_IN_FEATURES: usize = 256;
@@ -539,70 +537,24 @@ fn dense3(arena: &mut [u8; ARENA_BYTES]) {
         DENSE3_OUT_CHANNELS,
     );
     let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; CHANNEL_BLOCK];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .zip(DENSE3_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE3_ROW_LEN))
-        .zip(DENSE3_BIAS.chunks_exact(CHANNEL_BLOCK))
-        .zip(DENSE3_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
-    {
-        kernels::dot_block(window, weights, &mut sums);
-        for (((y, sum), bias), split) in ys.iter_mut().zip(&sums).zip(biases).zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE3_OUTPUT_ZERO_POINT,
-                    DENSE3_CLAMP_MIN,
-                    DENSE3_CLAMP_MAX,
-                ),
-            );
-        }
-    }
     let mut last_sums = [0i32; DENSE3_LAST_LANES];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .into_remainder()
-        .chunks_exact_mut(DENSE3_LAST_LANES)
-        .zip(
-            DENSE3_WEIGHT
-                .chunks_exact(CHANNEL_BLOCK * DENSE3_ROW_LEN)
-                .remainder()
-                .chunks_exact(DENSE3_LAST_LANES * DENSE3_ROW_LEN),
-        )
-        .zip(
-            DENSE3_BIAS
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE3_LAST_LANES),
-        )
-        .zip(
-            DENSE3_SPLIT_MULTIPLIER
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE3_LAST_LANES),
-        )
+    kernels::dot_block(window, DENSE3_WEIGHT, &mut last_sums);
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .zip(&last_sums)
+        .zip(DENSE3_BIAS.iter())
+        .zip(DENSE3_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, &mut last_sums);
-        for (((y, sum), bias), split) in ys
-            .iter_mut()
-            .zip(&last_sums)
-            .zip(biases)
-            .zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE3_OUTPUT_ZERO_POINT,
-                    DENSE3_CLAMP_MIN,
-                    DENSE3_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE3_OUTPUT_ZERO_POINT,
+                DENSE3_CLAMP_MIN,
+                DENSE3_CLAMP_MAX,
+            ),
+        );
     }
 }
 use tinylidar_runtime::kernels;

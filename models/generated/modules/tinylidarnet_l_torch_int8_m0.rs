@@ -239,6 +239,8 @@ const CONV1_READ_AT: usize = 0;
 const CONV1_WRITE_AT: usize = 1081;
 const CONV1_OUT_CHANNELS: usize = 24;
 const CONV1_ROW_LEN: usize = 10;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV1_BLOCKS: usize = CONV1_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV1_WEIGHT_AT: usize = 0;
@@ -297,32 +299,25 @@ fn conv1(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV1_OUT_CHANNELS).enumerate() {
         let start = position * CONV1_STRIDE * CONV1_IN_CHANNELS;
         let window = &input[start..start + CONV1_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CHANNEL_BLOCK];
-        for (((ys, weights), biases), splits) in outputs
-            .chunks_exact_mut(CHANNEL_BLOCK)
-            .zip(CONV1_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV1_ROW_LEN))
-            .zip(CONV1_BIAS.chunks_exact(CHANNEL_BLOCK))
-            .zip(CONV1_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV1_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV1_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
+            .iter_mut()
+            .zip(sums.as_flattened())
+            .zip(CONV1_BIAS.iter())
+            .zip(CONV1_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, &mut sums);
-            for (((y, sum), bias), split) in ys
-                .iter_mut()
-                .zip(&sums)
-                .zip(biases)
-                .zip(splits)
-            {
-                let acc = bias + sum - input_offset;
-                *y = to_offset_binary(
-                    requantize_split(
-                        acc,
-                        split,
-                        CONV1_OUTPUT_ZERO_POINT,
-                        CONV1_CLAMP_MIN,
-                        CONV1_CLAMP_MAX,
-                    ),
-                );
-            }
+            let acc = bias + sum - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    split,
+                    CONV1_OUTPUT_ZERO_POINT,
+                    CONV1_CLAMP_MIN,
+                    CONV1_CLAMP_MAX,
+                ),
+            );
         }
     }
 }
@@ -336,6 +331,8 @@ const CONV2_READ_AT: usize = 1081;
 const CONV2_WRITE_AT: usize = 1081;
 const CONV2_OUT_CHANNELS: usize = 36;
 const CONV2_ROW_LEN: usize = 192;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV2_BLOCKS: usize = CONV2_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Output channels of the narrower last block.
 const CONV2_LAST_LANES: usize = 4;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
@@ -391,75 +388,51 @@ fn conv2(arena: &mut [u8; ARENA_BYTES]) {
         let mut row = [0u8; CONV2_OUT_CHANNELS];
         let outputs = &mut row[..];
         let window = &arena[start..start + CONV2_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CHANNEL_BLOCK];
-        for (((ys, weights), biases), splits) in outputs
-            .chunks_exact_mut(CHANNEL_BLOCK)
-            .zip(CONV2_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV2_ROW_LEN))
-            .zip(CONV2_BIAS.chunks_exact(CHANNEL_BLOCK))
-            .zip(CONV2_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV2_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV2_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
+            .iter_mut()
+            .zip(sums.as_flattened())
+            .zip(CONV2_BIAS.iter())
+            .zip(CONV2_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, &mut sums);
-            for (((y, sum), bias), split) in ys
-                .iter_mut()
-                .zip(&sums)
-                .zip(biases)
-                .zip(splits)
-            {
-                let acc = bias + sum - input_offset;
-                *y = to_offset_binary(
-                    requantize_split(
-                        acc,
-                        split,
-                        CONV2_OUTPUT_ZERO_POINT,
-                        CONV2_CLAMP_MIN,
-                        CONV2_CLAMP_MAX,
-                    ),
-                );
-            }
+            let acc = bias + sum - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    split,
+                    CONV2_OUTPUT_ZERO_POINT,
+                    CONV2_CLAMP_MIN,
+                    CONV2_CLAMP_MAX,
+                ),
+            );
         }
         let mut last_sums = [0i32; CONV2_LAST_LANES];
-        for (((ys, weights), biases), splits) in outputs
-            .chunks_exact_mut(CHANNEL_BLOCK)
-            .into_remainder()
-            .chunks_exact_mut(CONV2_LAST_LANES)
-            .zip(
-                CONV2_WEIGHT
-                    .chunks_exact(CHANNEL_BLOCK * CONV2_ROW_LEN)
-                    .remainder()
-                    .chunks_exact(CONV2_LAST_LANES * CONV2_ROW_LEN),
-            )
-            .zip(
-                CONV2_BIAS
-                    .chunks_exact(CHANNEL_BLOCK)
-                    .remainder()
-                    .chunks_exact(CONV2_LAST_LANES),
-            )
-            .zip(
-                CONV2_SPLIT_MULTIPLIER
-                    .chunks_exact(CHANNEL_BLOCK)
-                    .remainder()
-                    .chunks_exact(CONV2_LAST_LANES),
-            )
+        kernels::dot_block(
+            window,
+            CONV2_WEIGHT
+                .get(CONV2_BLOCKS * CHANNEL_BLOCK * CONV2_ROW_LEN..)
+                .unwrap_or(&[]),
+            &mut last_sums,
+        );
+        for (((y, sum), bias), split) in outputs
+            .iter_mut()
+            .skip(CONV2_BLOCKS * CHANNEL_BLOCK)
+            .zip(&last_sums)
+            .zip(CONV2_BIAS.iter().skip(CONV2_BLOCKS * CHANNEL_BLOCK))
+            .zip(CONV2_SPLIT_MULTIPLIER.iter().skip(CONV2_BLOCKS * CHANNEL_BLOCK))
         {
-            kernels::dot_block(window, weights, &mut last_sums);
-            for (((y, sum), bias), split) in ys
-                .iter_mut()
-                .zip(&last_sums)
-                .zip(biases)
-                .zip(splits)
-            {
-                let acc = bias + sum - input_offset;
-                *y = to_offset_binary(
-                    requantize_split(
-                        acc,
-                        split,
-                        CONV2_OUTPUT_ZERO_POINT,
-                        CONV2_CLAMP_MIN,
-                        CONV2_CLAMP_MAX,
-                    ),
-                );
-            }
+            let acc = bias + sum - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    split,
+                    CONV2_OUTPUT_ZERO_POINT,
+                    CONV2_CLAMP_MIN,
+                    CONV2_CLAMP_MAX,
+                ),
+            );
         }
         let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
         arena[at..at + CONV2_OUT_CHANNELS].copy_from_slice(&row);
@@ -475,6 +448,8 @@ const CONV3_READ_AT: usize = 1081;
 const CONV3_WRITE_AT: usize = 5977;
 const CONV3_OUT_CHANNELS: usize = 48;
 const CONV3_ROW_LEN: usize = 144;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV3_BLOCKS: usize = CONV3_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV3_WEIGHT_AT: usize = 7152;
@@ -538,32 +513,25 @@ fn conv3(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV3_OUT_CHANNELS).enumerate() {
         let start = position * CONV3_STRIDE * CONV3_IN_CHANNELS;
         let window = &input[start..start + CONV3_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CHANNEL_BLOCK];
-        for (((ys, weights), biases), splits) in outputs
-            .chunks_exact_mut(CHANNEL_BLOCK)
-            .zip(CONV3_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV3_ROW_LEN))
-            .zip(CONV3_BIAS.chunks_exact(CHANNEL_BLOCK))
-            .zip(CONV3_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV3_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV3_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
+            .iter_mut()
+            .zip(sums.as_flattened())
+            .zip(CONV3_BIAS.iter())
+            .zip(CONV3_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, &mut sums);
-            for (((y, sum), bias), split) in ys
-                .iter_mut()
-                .zip(&sums)
-                .zip(biases)
-                .zip(splits)
-            {
-                let acc = bias + sum - input_offset;
-                *y = to_offset_binary(
-                    requantize_split(
-                        acc,
-                        split,
-                        CONV3_OUTPUT_ZERO_POINT,
-                        CONV3_CLAMP_MIN,
-                        CONV3_CLAMP_MAX,
-                    ),
-                );
-            }
+            let acc = bias + sum - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    split,
+                    CONV3_OUTPUT_ZERO_POINT,
+                    CONV3_CLAMP_MIN,
+                    CONV3_CLAMP_MAX,
+                ),
+            );
         }
     }
 }
@@ -577,6 +545,8 @@ const CONV4_READ_AT: usize = 5977;
 const CONV4_WRITE_AT: usize = 0;
 const CONV4_OUT_CHANNELS: usize = 64;
 const CONV4_ROW_LEN: usize = 144;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV4_BLOCKS: usize = CONV4_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV4_WEIGHT_AT: usize = 14064;
@@ -645,32 +615,25 @@ fn conv4(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV4_OUT_CHANNELS).enumerate() {
         let start = position * CONV4_STRIDE * CONV4_IN_CHANNELS;
         let window = &input[start..start + CONV4_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CHANNEL_BLOCK];
-        for (((ys, weights), biases), splits) in outputs
-            .chunks_exact_mut(CHANNEL_BLOCK)
-            .zip(CONV4_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV4_ROW_LEN))
-            .zip(CONV4_BIAS.chunks_exact(CHANNEL_BLOCK))
-            .zip(CONV4_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV4_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV4_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
+            .iter_mut()
+            .zip(sums.as_flattened())
+            .zip(CONV4_BIAS.iter())
+            .zip(CONV4_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, &mut sums);
-            for (((y, sum), bias), split) in ys
-                .iter_mut()
-                .zip(&sums)
-                .zip(biases)
-                .zip(splits)
-            {
-                let acc = bias + sum - input_offset;
-                *y = to_offset_binary(
-                    requantize_split(
-                        acc,
-                        split,
-                        CONV4_OUTPUT_ZERO_POINT,
-                        CONV4_CLAMP_MIN,
-                        CONV4_CLAMP_MAX,
-                    ),
-                );
-            }
+            let acc = bias + sum - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    split,
+                    CONV4_OUTPUT_ZERO_POINT,
+                    CONV4_CLAMP_MIN,
+                    CONV4_CLAMP_MAX,
+                ),
+            );
         }
     }
 }
@@ -684,6 +647,8 @@ const CONV5_READ_AT: usize = 0;
 const CONV5_WRITE_AT: usize = 5721;
 const CONV5_OUT_CHANNELS: usize = 64;
 const CONV5_ROW_LEN: usize = 192;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV5_BLOCKS: usize = CONV5_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV5_WEIGHT_AT: usize = 23280;
@@ -752,32 +717,25 @@ fn conv5(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV5_OUT_CHANNELS).enumerate() {
         let start = position * CONV5_STRIDE * CONV5_IN_CHANNELS;
         let window = &input[start..start + CONV5_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CHANNEL_BLOCK];
-        for (((ys, weights), biases), splits) in outputs
-            .chunks_exact_mut(CHANNEL_BLOCK)
-            .zip(CONV5_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV5_ROW_LEN))
-            .zip(CONV5_BIAS.chunks_exact(CHANNEL_BLOCK))
-            .zip(CONV5_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV5_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV5_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
+            .iter_mut()
+            .zip(sums.as_flattened())
+            .zip(CONV5_BIAS.iter())
+            .zip(CONV5_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, &mut sums);
-            for (((y, sum), bias), split) in ys
-                .iter_mut()
-                .zip(&sums)
-                .zip(biases)
-                .zip(splits)
-            {
-                let acc = bias + sum - input_offset;
-                *y = to_offset_binary(
-                    requantize_split(
-                        acc,
-                        split,
-                        CONV5_OUTPUT_ZERO_POINT,
-                        CONV5_CLAMP_MIN,
-                        CONV5_CLAMP_MAX,
-                    ),
-                );
-            }
+            let acc = bias + sum - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    split,
+                    CONV5_OUTPUT_ZERO_POINT,
+                    CONV5_CLAMP_MIN,
+                    CONV5_CLAMP_MAX,
+                ),
+            );
         }
     }
 }
@@ -786,6 +744,8 @@ const DENSE1_READ_AT: usize = 5721;
 const DENSE1_WRITE_AT: usize = 0;
 const DENSE1_OUT_CHANNELS: usize = 100;
 const DENSE1_ROW_LEN: usize = 1792;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const DENSE1_BLOCKS: usize = DENSE1_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Output channels of the narrower last block.
 const DENSE1_LAST_LANES: usize = 4;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
@@ -858,71 +818,51 @@ fn dense1(arena: &mut [u8; ARENA_BYTES]) {
         DENSE1_WRITE_AT,
         DENSE1_OUT_CHANNELS,
     );
-    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; CHANNEL_BLOCK];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .zip(DENSE1_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE1_ROW_LEN))
-        .zip(DENSE1_BIAS.chunks_exact(CHANNEL_BLOCK))
-        .zip(DENSE1_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE1_BLOCKS];
+    let input_offset = VALUE_OFFSET
+        * kernels::dot_blocks(window, DENSE1_WEIGHT, &mut sums);
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .zip(sums.as_flattened())
+        .zip(DENSE1_BIAS.iter())
+        .zip(DENSE1_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, &mut sums);
-        for (((y, sum), bias), split) in ys.iter_mut().zip(&sums).zip(biases).zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE1_OUTPUT_ZERO_POINT,
-                    DENSE1_CLAMP_MIN,
-                    DENSE1_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE1_OUTPUT_ZERO_POINT,
+                DENSE1_CLAMP_MIN,
+                DENSE1_CLAMP_MAX,
+            ),
+        );
     }
     let mut last_sums = [0i32; DENSE1_LAST_LANES];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .into_remainder()
-        .chunks_exact_mut(DENSE1_LAST_LANES)
-        .zip(
-            DENSE1_WEIGHT
-                .chunks_exact(CHANNEL_BLOCK * DENSE1_ROW_LEN)
-                .remainder()
-                .chunks_exact(DENSE1_LAST_LANES * DENSE1_ROW_LEN),
-        )
-        .zip(
-            DENSE1_BIAS
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE1_LAST_LANES),
-        )
-        .zip(
-            DENSE1_SPLIT_MULTIPLIER
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE1_LAST_LANES),
-        )
+    kernels::dot_block(
+        window,
+        DENSE1_WEIGHT
+            .get(DENSE1_BLOCKS * CHANNEL_BLOCK * DENSE1_ROW_LEN..)
+            .unwrap_or(&[]),
+        &mut last_sums,
+    );
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .skip(DENSE1_BLOCKS * CHANNEL_BLOCK)
+        .zip(&last_sums)
+        .zip(DENSE1_BIAS.iter().skip(DENSE1_BLOCKS * CHANNEL_BLOCK))
+        .zip(DENSE1_SPLIT_MULTIPLIER.iter().skip(DENSE1_BLOCKS * CHANNEL_BLOCK))
     {
-        kernels::dot_block(window, weights, &mut last_sums);
-        for (((y, sum), bias), split) in ys
-            .iter_mut()
-            .zip(&last_sums)
-            .zip(biases)
-            .zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE1_OUTPUT_ZERO_POINT,
-                    DENSE1_CLAMP_MIN,
-                    DENSE1_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE1_OUTPUT_ZERO_POINT,
+                DENSE1_CLAMP_MIN,
+                DENSE1_CLAMP_MAX,
+            ),
+        );
     }
 }
 const DENSE2_IN_FEATURES: usize = 100;
@@ -930,6 +870,8 @@ const DENSE2_READ_AT: usize = 0;
 const DENSE2_WRITE_AT: usize = 7463;
 const DENSE2_OUT_CHANNELS: usize = 50;
 const DENSE2_ROW_LEN: usize = 100;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const DENSE2_BLOCKS: usize = DENSE2_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Output channels of the narrower last block.
 const DENSE2_LAST_LANES: usize = 2;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
@@ -990,71 +932,51 @@ fn dense2(arena: &mut [u8; ARENA_BYTES]) {
         DENSE2_WRITE_AT,
         DENSE2_OUT_CHANNELS,
     );
-    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; CHANNEL_BLOCK];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .zip(DENSE2_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE2_ROW_LEN))
-        .zip(DENSE2_BIAS.chunks_exact(CHANNEL_BLOCK))
-        .zip(DENSE2_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE2_BLOCKS];
+    let input_offset = VALUE_OFFSET
+        * kernels::dot_blocks(window, DENSE2_WEIGHT, &mut sums);
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .zip(sums.as_flattened())
+        .zip(DENSE2_BIAS.iter())
+        .zip(DENSE2_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, &mut sums);
-        for (((y, sum), bias), split) in ys.iter_mut().zip(&sums).zip(biases).zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE2_OUTPUT_ZERO_POINT,
-                    DENSE2_CLAMP_MIN,
-                    DENSE2_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE2_OUTPUT_ZERO_POINT,
+                DENSE2_CLAMP_MIN,
+                DENSE2_CLAMP_MAX,
+            ),
+        );
     }
     let mut last_sums = [0i32; DENSE2_LAST_LANES];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .into_remainder()
-        .chunks_exact_mut(DENSE2_LAST_LANES)
-        .zip(
-            DENSE2_WEIGHT
-                .chunks_exact(CHANNEL_BLOCK * DENSE2_ROW_LEN)
-                .remainder()
-                .chunks_exact(DENSE2_LAST_LANES * DENSE2_ROW_LEN),
-        )
-        .zip(
-            DENSE2_BIAS
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE2_LAST_LANES),
-        )
-        .zip(
-            DENSE2_SPLIT_MULTIPLIER
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE2_LAST_LANES),
-        )
+    kernels::dot_block(
+        window,
+        DENSE2_WEIGHT
+            .get(DENSE2_BLOCKS * CHANNEL_BLOCK * DENSE2_ROW_LEN..)
+            .unwrap_or(&[]),
+        &mut last_sums,
+    );
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .skip(DENSE2_BLOCKS * CHANNEL_BLOCK)
+        .zip(&last_sums)
+        .zip(DENSE2_BIAS.iter().skip(DENSE2_BLOCKS * CHANNEL_BLOCK))
+        .zip(DENSE2_SPLIT_MULTIPLIER.iter().skip(DENSE2_BLOCKS * CHANNEL_BLOCK))
     {
-        kernels::dot_block(window, weights, &mut last_sums);
-        for (((y, sum), bias), split) in ys
-            .iter_mut()
-            .zip(&last_sums)
-            .zip(biases)
-            .zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE2_OUTPUT_ZERO_POINT,
-                    DENSE2_CLAMP_MIN,
-                    DENSE2_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE2_OUTPUT_ZERO_POINT,
+                DENSE2_CLAMP_MIN,
+                DENSE2_CLAMP_MAX,
+            ),
+        );
     }
 }
 const DENSE3_IN_FEATURES: usize = 50;
@@ -1062,6 +984,8 @@ const DENSE3_READ_AT: usize = 7463;
 const DENSE3_WRITE_AT: usize = 0;
 const DENSE3_OUT_CHANNELS: usize = 10;
 const DENSE3_ROW_LEN: usize = 50;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const DENSE3_BLOCKS: usize = DENSE3_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Output channels of the narrower last block.
 const DENSE3_LAST_LANES: usize = 2;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
@@ -1112,71 +1036,51 @@ fn dense3(arena: &mut [u8; ARENA_BYTES]) {
         DENSE3_WRITE_AT,
         DENSE3_OUT_CHANNELS,
     );
-    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; CHANNEL_BLOCK];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .zip(DENSE3_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE3_ROW_LEN))
-        .zip(DENSE3_BIAS.chunks_exact(CHANNEL_BLOCK))
-        .zip(DENSE3_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
+    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE3_BLOCKS];
+    let input_offset = VALUE_OFFSET
+        * kernels::dot_blocks(window, DENSE3_WEIGHT, &mut sums);
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .zip(sums.as_flattened())
+        .zip(DENSE3_BIAS.iter())
+        .zip(DENSE3_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, &mut sums);
-        for (((y, sum), bias), split) in ys.iter_mut().zip(&sums).zip(biases).zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE3_OUTPUT_ZERO_POINT,
-                    DENSE3_CLAMP_MIN,
-                    DENSE3_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE3_OUTPUT_ZERO_POINT,
+                DENSE3_CLAMP_MIN,
+                DENSE3_CLAMP_MAX,
+            ),
+        );
     }
     let mut last_sums = [0i32; DENSE3_LAST_LANES];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .into_remainder()
-        .chunks_exact_mut(DENSE3_LAST_LANES)
-        .zip(
-            DENSE3_WEIGHT
-                .chunks_exact(CHANNEL_BLOCK * DENSE3_ROW_LEN)
-                .remainder()
-                .chunks_exact(DENSE3_LAST_LANES * DENSE3_ROW_LEN),
-        )
-        .zip(
-            DENSE3_BIAS
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE3_LAST_LANES),
-        )
-        .zip(
-            DENSE3_SPLIT_MULTIPLIER
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE3_LAST_LANES),
-        )
+    kernels::dot_block(
+        window,
+        DENSE3_WEIGHT
+            .get(DENSE3_BLOCKS * CHANNEL_BLOCK * DENSE3_ROW_LEN..)
+            .unwrap_or(&[]),
+        &mut last_sums,
+    );
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .skip(DENSE3_BLOCKS * CHANNEL_BLOCK)
+        .zip(&last_sums)
+        .zip(DENSE3_BIAS.iter().skip(DENSE3_BLOCKS * CHANNEL_BLOCK))
+        .zip(DENSE3_SPLIT_MULTIPLIER.iter().skip(DENSE3_BLOCKS * CHANNEL_BLOCK))
     {
-        kernels::dot_block(window, weights, &mut last_sums);
-        for (((y, sum), bias), split) in ys
-            .iter_mut()
-            .zip(&last_sums)
-            .zip(biases)
-            .zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE3_OUTPUT_ZERO_POINT,
-                    DENSE3_CLAMP_MIN,
-                    DENSE3_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE3_OUTPUT_ZERO_POINT,
+                DENSE3_CLAMP_MIN,
+                DENSE3_CLAMP_MAX,
+            ),
+        );
     }
 }
 const DENSE4_IN_FEATURES: usize = 10;
@@ -1228,70 +1132,24 @@ fn dense4(arena: &mut [u8; ARENA_BYTES]) {
         DENSE4_OUT_CHANNELS,
     );
     let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; CHANNEL_BLOCK];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .zip(DENSE4_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE4_ROW_LEN))
-        .zip(DENSE4_BIAS.chunks_exact(CHANNEL_BLOCK))
-        .zip(DENSE4_SPLIT_MULTIPLIER.chunks_exact(CHANNEL_BLOCK))
-    {
-        kernels::dot_block(window, weights, &mut sums);
-        for (((y, sum), bias), split) in ys.iter_mut().zip(&sums).zip(biases).zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE4_OUTPUT_ZERO_POINT,
-                    DENSE4_CLAMP_MIN,
-                    DENSE4_CLAMP_MAX,
-                ),
-            );
-        }
-    }
     let mut last_sums = [0i32; DENSE4_LAST_LANES];
-    for (((ys, weights), biases), splits) in outputs
-        .chunks_exact_mut(CHANNEL_BLOCK)
-        .into_remainder()
-        .chunks_exact_mut(DENSE4_LAST_LANES)
-        .zip(
-            DENSE4_WEIGHT
-                .chunks_exact(CHANNEL_BLOCK * DENSE4_ROW_LEN)
-                .remainder()
-                .chunks_exact(DENSE4_LAST_LANES * DENSE4_ROW_LEN),
-        )
-        .zip(
-            DENSE4_BIAS
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE4_LAST_LANES),
-        )
-        .zip(
-            DENSE4_SPLIT_MULTIPLIER
-                .chunks_exact(CHANNEL_BLOCK)
-                .remainder()
-                .chunks_exact(DENSE4_LAST_LANES),
-        )
+    kernels::dot_block(window, DENSE4_WEIGHT, &mut last_sums);
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .zip(&last_sums)
+        .zip(DENSE4_BIAS.iter())
+        .zip(DENSE4_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, &mut last_sums);
-        for (((y, sum), bias), split) in ys
-            .iter_mut()
-            .zip(&last_sums)
-            .zip(biases)
-            .zip(splits)
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    DENSE4_OUTPUT_ZERO_POINT,
-                    DENSE4_CLAMP_MIN,
-                    DENSE4_CLAMP_MAX,
-                ),
-            );
-        }
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE4_OUTPUT_ZERO_POINT,
+                DENSE4_CLAMP_MIN,
+                DENSE4_CLAMP_MAX,
+            ),
+        );
     }
 }
 use tinylidar_runtime::kernels;

@@ -237,6 +237,8 @@ const CONV1_READ_AT: usize = 0;
 const CONV1_WRITE_AT: usize = 1081;
 const CONV1_OUT_CHANNELS: usize = 24;
 const CONV1_ROW_LEN: usize = 10;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV1_BLOCKS: usize = CONV1_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV1_WEIGHT_AT: usize = 0;
@@ -279,35 +281,42 @@ const _: () = assert!(CONV1_READ_AT + CONV1_IN_LEN * CONV1_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= CONV1_READ_AT || CONV1_READ_AT
+    + CONV1_IN_LEN * CONV1_IN_CHANNELS <= CONV1_WRITE_AT
+);
 /// conv1: Conv1d 1081x1 -> 268x24, k10 s4 d1, relu (ONNX node `sequential_1/conv1d_1/convolution`). Reads arena 0..1081, writes 1081..7513.
 fn conv1(arena: &mut [u8; ARENA_BYTES]) {
-    for position in 0..CONV1_OUT_LEN {
-        let start = CONV1_READ_AT + position * CONV1_STRIDE * CONV1_IN_CHANNELS;
-        let mut row = [0u8; CONV1_OUT_CHANNELS];
-        let window = &arena[start..start + CONV1_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CONV1_OUT_CHANNELS];
-        let (blocks, _) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-        for (block, weights) in blocks
+    let (input, output) = regions(
+        arena,
+        CONV1_READ_AT,
+        CONV1_IN_LEN * CONV1_IN_CHANNELS,
+        CONV1_WRITE_AT,
+        CONV1_OUT_LEN * CONV1_OUT_CHANNELS,
+    );
+    for (position, outputs) in output.chunks_exact_mut(CONV1_OUT_CHANNELS).enumerate() {
+        let start = position * CONV1_STRIDE * CONV1_IN_CHANNELS;
+        let window = &input[start..start + CONV1_ROW_LEN];
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV1_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV1_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
             .iter_mut()
-            .zip(CONV1_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV1_ROW_LEN))
+            .zip(sums.as_flattened())
+            .zip(CONV1_BIAS.iter())
+            .zip(CONV1_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, block);
-        }
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV1_BIAS[c] + sums[c] - input_offset;
+            let acc = bias + sum - input_offset;
             *y = to_offset_binary(
                 requantize_split(
                     acc,
-                    &CONV1_SPLIT_MULTIPLIER[c],
+                    split,
                     CONV1_OUTPUT_ZERO_POINT,
                     CONV1_CLAMP_MIN,
                     CONV1_CLAMP_MAX,
                 ),
             );
         }
-        let at = CONV1_WRITE_AT + position * CONV1_OUT_CHANNELS;
-        arena[at..at + CONV1_OUT_CHANNELS].copy_from_slice(&row);
     }
 }
 const CONV2_IN_LEN: usize = 268;
@@ -320,6 +329,8 @@ const CONV2_READ_AT: usize = 1081;
 const CONV2_WRITE_AT: usize = 1081;
 const CONV2_OUT_CHANNELS: usize = 36;
 const CONV2_ROW_LEN: usize = 192;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV2_BLOCKS: usize = CONV2_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Output channels of the narrower last block.
 const CONV2_LAST_LANES: usize = 4;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
@@ -373,30 +384,48 @@ fn conv2(arena: &mut [u8; ARENA_BYTES]) {
     for position in 0..CONV2_OUT_LEN {
         let start = CONV2_READ_AT + position * CONV2_STRIDE * CONV2_IN_CHANNELS;
         let mut row = [0u8; CONV2_OUT_CHANNELS];
+        let outputs = &mut row[..];
         let window = &arena[start..start + CONV2_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CONV2_OUT_CHANNELS];
-        let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-        for (block, weights) in blocks
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV2_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV2_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
             .iter_mut()
-            .zip(CONV2_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV2_ROW_LEN))
+            .zip(sums.as_flattened())
+            .zip(CONV2_BIAS.iter())
+            .zip(CONV2_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, block);
-        }
-        let (last_block, _) = last.as_chunks_mut::<CONV2_LAST_LANES>();
-        let last_weights = CONV2_WEIGHT
-            .chunks_exact(CHANNEL_BLOCK * CONV2_ROW_LEN)
-            .remainder()
-            .chunks_exact(CONV2_LAST_LANES * CONV2_ROW_LEN);
-        for (block, weights) in last_block.iter_mut().zip(last_weights) {
-            kernels::dot_block(window, weights, block);
-        }
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV2_BIAS[c] + sums[c] - input_offset;
+            let acc = bias + sum - input_offset;
             *y = to_offset_binary(
                 requantize_split(
                     acc,
-                    &CONV2_SPLIT_MULTIPLIER[c],
+                    split,
+                    CONV2_OUTPUT_ZERO_POINT,
+                    CONV2_CLAMP_MIN,
+                    CONV2_CLAMP_MAX,
+                ),
+            );
+        }
+        let mut last_sums = [0i32; CONV2_LAST_LANES];
+        kernels::dot_block(
+            window,
+            CONV2_WEIGHT
+                .get(CONV2_BLOCKS * CHANNEL_BLOCK * CONV2_ROW_LEN..)
+                .unwrap_or(&[]),
+            &mut last_sums,
+        );
+        for (((y, sum), bias), split) in outputs
+            .iter_mut()
+            .skip(CONV2_BLOCKS * CHANNEL_BLOCK)
+            .zip(&last_sums)
+            .zip(CONV2_BIAS.iter().skip(CONV2_BLOCKS * CHANNEL_BLOCK))
+            .zip(CONV2_SPLIT_MULTIPLIER.iter().skip(CONV2_BLOCKS * CHANNEL_BLOCK))
+        {
+            let acc = bias + sum - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    split,
                     CONV2_OUTPUT_ZERO_POINT,
                     CONV2_CLAMP_MIN,
                     CONV2_CLAMP_MAX,
@@ -417,6 +446,8 @@ const CONV3_READ_AT: usize = 1081;
 const CONV3_WRITE_AT: usize = 5977;
 const CONV3_OUT_CHANNELS: usize = 48;
 const CONV3_ROW_LEN: usize = 144;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV3_BLOCKS: usize = CONV3_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV3_WEIGHT_AT: usize = 7152;
@@ -464,35 +495,42 @@ const _: () = assert!(CONV3_READ_AT + CONV3_IN_LEN * CONV3_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV3_WRITE_AT + CONV3_OUT_LEN * CONV3_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV3_WRITE_AT + CONV3_OUT_LEN * CONV3_OUT_CHANNELS <= CONV3_READ_AT || CONV3_READ_AT
+    + CONV3_IN_LEN * CONV3_IN_CHANNELS <= CONV3_WRITE_AT
+);
 /// conv3: Conv1d 66x36 -> 32x48, k4 s2 d1, relu (ONNX node `sequential_1/conv1d_2_1/convolution`). Reads arena 1081..3457, writes 5977..7513.
 fn conv3(arena: &mut [u8; ARENA_BYTES]) {
-    for position in 0..CONV3_OUT_LEN {
-        let start = CONV3_READ_AT + position * CONV3_STRIDE * CONV3_IN_CHANNELS;
-        let mut row = [0u8; CONV3_OUT_CHANNELS];
-        let window = &arena[start..start + CONV3_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CONV3_OUT_CHANNELS];
-        let (blocks, _) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-        for (block, weights) in blocks
+    let (input, output) = regions(
+        arena,
+        CONV3_READ_AT,
+        CONV3_IN_LEN * CONV3_IN_CHANNELS,
+        CONV3_WRITE_AT,
+        CONV3_OUT_LEN * CONV3_OUT_CHANNELS,
+    );
+    for (position, outputs) in output.chunks_exact_mut(CONV3_OUT_CHANNELS).enumerate() {
+        let start = position * CONV3_STRIDE * CONV3_IN_CHANNELS;
+        let window = &input[start..start + CONV3_ROW_LEN];
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV3_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV3_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
             .iter_mut()
-            .zip(CONV3_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV3_ROW_LEN))
+            .zip(sums.as_flattened())
+            .zip(CONV3_BIAS.iter())
+            .zip(CONV3_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, block);
-        }
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV3_BIAS[c] + sums[c] - input_offset;
+            let acc = bias + sum - input_offset;
             *y = to_offset_binary(
                 requantize_split(
                     acc,
-                    &CONV3_SPLIT_MULTIPLIER[c],
+                    split,
                     CONV3_OUTPUT_ZERO_POINT,
                     CONV3_CLAMP_MIN,
                     CONV3_CLAMP_MAX,
                 ),
             );
         }
-        let at = CONV3_WRITE_AT + position * CONV3_OUT_CHANNELS;
-        arena[at..at + CONV3_OUT_CHANNELS].copy_from_slice(&row);
     }
 }
 const CONV4_IN_LEN: usize = 32;
@@ -505,6 +543,8 @@ const CONV4_READ_AT: usize = 5977;
 const CONV4_WRITE_AT: usize = 0;
 const CONV4_OUT_CHANNELS: usize = 64;
 const CONV4_ROW_LEN: usize = 144;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV4_BLOCKS: usize = CONV4_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV4_WEIGHT_AT: usize = 14064;
@@ -557,35 +597,42 @@ const _: () = assert!(CONV4_READ_AT + CONV4_IN_LEN * CONV4_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV4_WRITE_AT + CONV4_OUT_LEN * CONV4_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV4_WRITE_AT + CONV4_OUT_LEN * CONV4_OUT_CHANNELS <= CONV4_READ_AT || CONV4_READ_AT
+    + CONV4_IN_LEN * CONV4_IN_CHANNELS <= CONV4_WRITE_AT
+);
 /// conv4: Conv1d 32x48 -> 30x64, k3 s1 d1, relu (ONNX node `sequential_1/conv1d_3_1/convolution`). Reads arena 5977..7513, writes 0..1920.
 fn conv4(arena: &mut [u8; ARENA_BYTES]) {
-    for position in 0..CONV4_OUT_LEN {
-        let start = CONV4_READ_AT + position * CONV4_STRIDE * CONV4_IN_CHANNELS;
-        let mut row = [0u8; CONV4_OUT_CHANNELS];
-        let window = &arena[start..start + CONV4_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CONV4_OUT_CHANNELS];
-        let (blocks, _) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-        for (block, weights) in blocks
+    let (input, output) = regions(
+        arena,
+        CONV4_READ_AT,
+        CONV4_IN_LEN * CONV4_IN_CHANNELS,
+        CONV4_WRITE_AT,
+        CONV4_OUT_LEN * CONV4_OUT_CHANNELS,
+    );
+    for (position, outputs) in output.chunks_exact_mut(CONV4_OUT_CHANNELS).enumerate() {
+        let start = position * CONV4_STRIDE * CONV4_IN_CHANNELS;
+        let window = &input[start..start + CONV4_ROW_LEN];
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV4_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV4_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
             .iter_mut()
-            .zip(CONV4_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV4_ROW_LEN))
+            .zip(sums.as_flattened())
+            .zip(CONV4_BIAS.iter())
+            .zip(CONV4_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, block);
-        }
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV4_BIAS[c] + sums[c] - input_offset;
+            let acc = bias + sum - input_offset;
             *y = to_offset_binary(
                 requantize_split(
                     acc,
-                    &CONV4_SPLIT_MULTIPLIER[c],
+                    split,
                     CONV4_OUTPUT_ZERO_POINT,
                     CONV4_CLAMP_MIN,
                     CONV4_CLAMP_MAX,
                 ),
             );
         }
-        let at = CONV4_WRITE_AT + position * CONV4_OUT_CHANNELS;
-        arena[at..at + CONV4_OUT_CHANNELS].copy_from_slice(&row);
     }
 }
 const CONV5_IN_LEN: usize = 30;
@@ -598,6 +645,8 @@ const CONV5_READ_AT: usize = 0;
 const CONV5_WRITE_AT: usize = 5721;
 const CONV5_OUT_CHANNELS: usize = 64;
 const CONV5_ROW_LEN: usize = 192;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const CONV5_BLOCKS: usize = CONV5_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV5_WEIGHT_AT: usize = 23280;
@@ -650,35 +699,42 @@ const _: () = assert!(CONV5_READ_AT + CONV5_IN_LEN * CONV5_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV5_WRITE_AT + CONV5_OUT_LEN * CONV5_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV5_WRITE_AT + CONV5_OUT_LEN * CONV5_OUT_CHANNELS <= CONV5_READ_AT || CONV5_READ_AT
+    + CONV5_IN_LEN * CONV5_IN_CHANNELS <= CONV5_WRITE_AT
+);
 /// conv5: Conv1d 30x64 -> 28x64, k3 s1 d1, relu (ONNX node `sequential_1/conv1d_4_1/convolution`). Reads arena 0..1920, writes 5721..7513.
 fn conv5(arena: &mut [u8; ARENA_BYTES]) {
-    for position in 0..CONV5_OUT_LEN {
-        let start = CONV5_READ_AT + position * CONV5_STRIDE * CONV5_IN_CHANNELS;
-        let mut row = [0u8; CONV5_OUT_CHANNELS];
-        let window = &arena[start..start + CONV5_ROW_LEN];
-        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CONV5_OUT_CHANNELS];
-        let (blocks, _) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-        for (block, weights) in blocks
+    let (input, output) = regions(
+        arena,
+        CONV5_READ_AT,
+        CONV5_IN_LEN * CONV5_IN_CHANNELS,
+        CONV5_WRITE_AT,
+        CONV5_OUT_LEN * CONV5_OUT_CHANNELS,
+    );
+    for (position, outputs) in output.chunks_exact_mut(CONV5_OUT_CHANNELS).enumerate() {
+        let start = position * CONV5_STRIDE * CONV5_IN_CHANNELS;
+        let window = &input[start..start + CONV5_ROW_LEN];
+        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV5_BLOCKS];
+        let input_offset = VALUE_OFFSET
+            * kernels::dot_blocks(window, CONV5_WEIGHT, &mut sums);
+        for (((y, sum), bias), split) in outputs
             .iter_mut()
-            .zip(CONV5_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV5_ROW_LEN))
+            .zip(sums.as_flattened())
+            .zip(CONV5_BIAS.iter())
+            .zip(CONV5_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, block);
-        }
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV5_BIAS[c] + sums[c] - input_offset;
+            let acc = bias + sum - input_offset;
             *y = to_offset_binary(
                 requantize_split(
                     acc,
-                    &CONV5_SPLIT_MULTIPLIER[c],
+                    split,
                     CONV5_OUTPUT_ZERO_POINT,
                     CONV5_CLAMP_MIN,
                     CONV5_CLAMP_MAX,
                 ),
             );
         }
-        let at = CONV5_WRITE_AT + position * CONV5_OUT_CHANNELS;
-        arena[at..at + CONV5_OUT_CHANNELS].copy_from_slice(&row);
     }
 }
 const DENSE1_IN_FEATURES: usize = 1792;
@@ -686,6 +742,8 @@ const DENSE1_READ_AT: usize = 5721;
 const DENSE1_WRITE_AT: usize = 0;
 const DENSE1_OUT_CHANNELS: usize = 100;
 const DENSE1_ROW_LEN: usize = 1792;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const DENSE1_BLOCKS: usize = DENSE1_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Output channels of the narrower last block.
 const DENSE1_LAST_LANES: usize = 4;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
@@ -751,44 +809,67 @@ const _: () = assert!(
 );
 /// dense1: Dense 1792 -> 100, relu (ONNX node `sequential_1/dense_1/MatMul`). Reads arena 5721..7513, writes 0..100.
 fn dense1(arena: &mut [u8; ARENA_BYTES]) {
-    let mut row = [0u8; DENSE1_OUT_CHANNELS];
-    let window = &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES];
-    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; DENSE1_OUT_CHANNELS];
-    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-    for (block, weights) in blocks
+    let (window, outputs) = regions(
+        arena,
+        DENSE1_READ_AT,
+        DENSE1_IN_FEATURES,
+        DENSE1_WRITE_AT,
+        DENSE1_OUT_CHANNELS,
+    );
+    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE1_BLOCKS];
+    let input_offset = VALUE_OFFSET
+        * kernels::dot_blocks(window, DENSE1_WEIGHT, &mut sums);
+    for (((y, sum), bias), split) in outputs
         .iter_mut()
-        .zip(DENSE1_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE1_ROW_LEN))
+        .zip(sums.as_flattened())
+        .zip(DENSE1_BIAS.iter())
+        .zip(DENSE1_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, block);
-    }
-    let (last_block, _) = last.as_chunks_mut::<DENSE1_LAST_LANES>();
-    let last_weights = DENSE1_WEIGHT
-        .chunks_exact(CHANNEL_BLOCK * DENSE1_ROW_LEN)
-        .remainder()
-        .chunks_exact(DENSE1_LAST_LANES * DENSE1_ROW_LEN);
-    for (block, weights) in last_block.iter_mut().zip(last_weights) {
-        kernels::dot_block(window, weights, block);
-    }
-    for (c, y) in row.iter_mut().enumerate() {
-        let acc = DENSE1_BIAS[c] + sums[c] - input_offset;
+        let acc = bias + sum - input_offset;
         *y = to_offset_binary(
             requantize_split(
                 acc,
-                &DENSE1_SPLIT_MULTIPLIER[c],
+                split,
                 DENSE1_OUTPUT_ZERO_POINT,
                 DENSE1_CLAMP_MIN,
                 DENSE1_CLAMP_MAX,
             ),
         );
     }
-    arena[DENSE1_WRITE_AT..DENSE1_WRITE_AT + DENSE1_OUT_CHANNELS].copy_from_slice(&row);
+    let mut last_sums = [0i32; DENSE1_LAST_LANES];
+    kernels::dot_block(
+        window,
+        DENSE1_WEIGHT
+            .get(DENSE1_BLOCKS * CHANNEL_BLOCK * DENSE1_ROW_LEN..)
+            .unwrap_or(&[]),
+        &mut last_sums,
+    );
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .skip(DENSE1_BLOCKS * CHANNEL_BLOCK)
+        .zip(&last_sums)
+        .zip(DENSE1_BIAS.iter().skip(DENSE1_BLOCKS * CHANNEL_BLOCK))
+        .zip(DENSE1_SPLIT_MULTIPLIER.iter().skip(DENSE1_BLOCKS * CHANNEL_BLOCK))
+    {
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE1_OUTPUT_ZERO_POINT,
+                DENSE1_CLAMP_MIN,
+                DENSE1_CLAMP_MAX,
+            ),
+        );
+    }
 }
 const DENSE2_IN_FEATURES: usize = 100;
 const DENSE2_READ_AT: usize = 0;
 const DENSE2_WRITE_AT: usize = 7463;
 const DENSE2_OUT_CHANNELS: usize = 50;
 const DENSE2_ROW_LEN: usize = 100;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const DENSE2_BLOCKS: usize = DENSE2_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Output channels of the narrower last block.
 const DENSE2_LAST_LANES: usize = 2;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
@@ -842,44 +923,67 @@ const _: () = assert!(
 );
 /// dense2: Dense 100 -> 50, relu (ONNX node `sequential_1/dense_1_2/MatMul`). Reads arena 0..100, writes 7463..7513.
 fn dense2(arena: &mut [u8; ARENA_BYTES]) {
-    let mut row = [0u8; DENSE2_OUT_CHANNELS];
-    let window = &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES];
-    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; DENSE2_OUT_CHANNELS];
-    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-    for (block, weights) in blocks
+    let (window, outputs) = regions(
+        arena,
+        DENSE2_READ_AT,
+        DENSE2_IN_FEATURES,
+        DENSE2_WRITE_AT,
+        DENSE2_OUT_CHANNELS,
+    );
+    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE2_BLOCKS];
+    let input_offset = VALUE_OFFSET
+        * kernels::dot_blocks(window, DENSE2_WEIGHT, &mut sums);
+    for (((y, sum), bias), split) in outputs
         .iter_mut()
-        .zip(DENSE2_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE2_ROW_LEN))
+        .zip(sums.as_flattened())
+        .zip(DENSE2_BIAS.iter())
+        .zip(DENSE2_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, block);
-    }
-    let (last_block, _) = last.as_chunks_mut::<DENSE2_LAST_LANES>();
-    let last_weights = DENSE2_WEIGHT
-        .chunks_exact(CHANNEL_BLOCK * DENSE2_ROW_LEN)
-        .remainder()
-        .chunks_exact(DENSE2_LAST_LANES * DENSE2_ROW_LEN);
-    for (block, weights) in last_block.iter_mut().zip(last_weights) {
-        kernels::dot_block(window, weights, block);
-    }
-    for (c, y) in row.iter_mut().enumerate() {
-        let acc = DENSE2_BIAS[c] + sums[c] - input_offset;
+        let acc = bias + sum - input_offset;
         *y = to_offset_binary(
             requantize_split(
                 acc,
-                &DENSE2_SPLIT_MULTIPLIER[c],
+                split,
                 DENSE2_OUTPUT_ZERO_POINT,
                 DENSE2_CLAMP_MIN,
                 DENSE2_CLAMP_MAX,
             ),
         );
     }
-    arena[DENSE2_WRITE_AT..DENSE2_WRITE_AT + DENSE2_OUT_CHANNELS].copy_from_slice(&row);
+    let mut last_sums = [0i32; DENSE2_LAST_LANES];
+    kernels::dot_block(
+        window,
+        DENSE2_WEIGHT
+            .get(DENSE2_BLOCKS * CHANNEL_BLOCK * DENSE2_ROW_LEN..)
+            .unwrap_or(&[]),
+        &mut last_sums,
+    );
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .skip(DENSE2_BLOCKS * CHANNEL_BLOCK)
+        .zip(&last_sums)
+        .zip(DENSE2_BIAS.iter().skip(DENSE2_BLOCKS * CHANNEL_BLOCK))
+        .zip(DENSE2_SPLIT_MULTIPLIER.iter().skip(DENSE2_BLOCKS * CHANNEL_BLOCK))
+    {
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE2_OUTPUT_ZERO_POINT,
+                DENSE2_CLAMP_MIN,
+                DENSE2_CLAMP_MAX,
+            ),
+        );
+    }
 }
 const DENSE3_IN_FEATURES: usize = 50;
 const DENSE3_READ_AT: usize = 7463;
 const DENSE3_WRITE_AT: usize = 0;
 const DENSE3_OUT_CHANNELS: usize = 10;
 const DENSE3_ROW_LEN: usize = 50;
+/// Whole blocks of [`CHANNEL_BLOCK`] output channels.
+const DENSE3_BLOCKS: usize = DENSE3_OUT_CHANNELS / CHANNEL_BLOCK;
 /// Output channels of the narrower last block.
 const DENSE3_LAST_LANES: usize = 2;
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
@@ -923,38 +1027,59 @@ const _: () = assert!(
 );
 /// dense3: Dense 50 -> 10, relu (ONNX node `sequential_1/dense_2_1/MatMul`). Reads arena 7463..7513, writes 0..10.
 fn dense3(arena: &mut [u8; ARENA_BYTES]) {
-    let mut row = [0u8; DENSE3_OUT_CHANNELS];
-    let window = &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES];
-    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; DENSE3_OUT_CHANNELS];
-    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-    for (block, weights) in blocks
+    let (window, outputs) = regions(
+        arena,
+        DENSE3_READ_AT,
+        DENSE3_IN_FEATURES,
+        DENSE3_WRITE_AT,
+        DENSE3_OUT_CHANNELS,
+    );
+    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE3_BLOCKS];
+    let input_offset = VALUE_OFFSET
+        * kernels::dot_blocks(window, DENSE3_WEIGHT, &mut sums);
+    for (((y, sum), bias), split) in outputs
         .iter_mut()
-        .zip(DENSE3_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE3_ROW_LEN))
+        .zip(sums.as_flattened())
+        .zip(DENSE3_BIAS.iter())
+        .zip(DENSE3_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, block);
-    }
-    let (last_block, _) = last.as_chunks_mut::<DENSE3_LAST_LANES>();
-    let last_weights = DENSE3_WEIGHT
-        .chunks_exact(CHANNEL_BLOCK * DENSE3_ROW_LEN)
-        .remainder()
-        .chunks_exact(DENSE3_LAST_LANES * DENSE3_ROW_LEN);
-    for (block, weights) in last_block.iter_mut().zip(last_weights) {
-        kernels::dot_block(window, weights, block);
-    }
-    for (c, y) in row.iter_mut().enumerate() {
-        let acc = DENSE3_BIAS[c] + sums[c] - input_offset;
+        let acc = bias + sum - input_offset;
         *y = to_offset_binary(
             requantize_split(
                 acc,
-                &DENSE3_SPLIT_MULTIPLIER[c],
+                split,
                 DENSE3_OUTPUT_ZERO_POINT,
                 DENSE3_CLAMP_MIN,
                 DENSE3_CLAMP_MAX,
             ),
         );
     }
-    arena[DENSE3_WRITE_AT..DENSE3_WRITE_AT + DENSE3_OUT_CHANNELS].copy_from_slice(&row);
+    let mut last_sums = [0i32; DENSE3_LAST_LANES];
+    kernels::dot_block(
+        window,
+        DENSE3_WEIGHT
+            .get(DENSE3_BLOCKS * CHANNEL_BLOCK * DENSE3_ROW_LEN..)
+            .unwrap_or(&[]),
+        &mut last_sums,
+    );
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .skip(DENSE3_BLOCKS * CHANNEL_BLOCK)
+        .zip(&last_sums)
+        .zip(DENSE3_BIAS.iter().skip(DENSE3_BLOCKS * CHANNEL_BLOCK))
+        .zip(DENSE3_SPLIT_MULTIPLIER.iter().skip(DENSE3_BLOCKS * CHANNEL_BLOCK))
+    {
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE3_OUTPUT_ZERO_POINT,
+                DENSE3_CLAMP_MIN,
+                DENSE3_CLAMP_MAX,
+            ),
+        );
+    }
 }
 const DENSE4_IN_FEATURES: usize = 10;
 const DENSE4_READ_AT: usize = 0;
@@ -997,38 +1122,33 @@ const _: () = assert!(
 );
 /// dense4: Dense 10 -> 2, tanh (ONNX node `sequential_1/dense_3_1/MatMul`). Reads arena 0..10, writes 7511..7513.
 fn dense4(arena: &mut [u8; ARENA_BYTES]) {
-    let mut row = [0u8; DENSE4_OUT_CHANNELS];
-    let window = &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES];
+    let (window, outputs) = regions(
+        arena,
+        DENSE4_READ_AT,
+        DENSE4_IN_FEATURES,
+        DENSE4_WRITE_AT,
+        DENSE4_OUT_CHANNELS,
+    );
     let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; DENSE4_OUT_CHANNELS];
-    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-    for (block, weights) in blocks
+    let mut last_sums = [0i32; DENSE4_LAST_LANES];
+    kernels::dot_block(window, DENSE4_WEIGHT, &mut last_sums);
+    for (((y, sum), bias), split) in outputs
         .iter_mut()
-        .zip(DENSE4_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE4_ROW_LEN))
+        .zip(&last_sums)
+        .zip(DENSE4_BIAS.iter())
+        .zip(DENSE4_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, block);
-    }
-    let (last_block, _) = last.as_chunks_mut::<DENSE4_LAST_LANES>();
-    let last_weights = DENSE4_WEIGHT
-        .chunks_exact(CHANNEL_BLOCK * DENSE4_ROW_LEN)
-        .remainder()
-        .chunks_exact(DENSE4_LAST_LANES * DENSE4_ROW_LEN);
-    for (block, weights) in last_block.iter_mut().zip(last_weights) {
-        kernels::dot_block(window, weights, block);
-    }
-    for (c, y) in row.iter_mut().enumerate() {
-        let acc = DENSE4_BIAS[c] + sums[c] - input_offset;
+        let acc = bias + sum - input_offset;
         *y = to_offset_binary(
             requantize_split(
                 acc,
-                &DENSE4_SPLIT_MULTIPLIER[c],
+                split,
                 DENSE4_OUTPUT_ZERO_POINT,
                 DENSE4_CLAMP_MIN,
                 DENSE4_CLAMP_MAX,
             ),
         );
     }
-    arena[DENSE4_WRITE_AT..DENSE4_WRITE_AT + DENSE4_OUT_CHANNELS].copy_from_slice(&row);
 }
 use tinylidar_runtime::kernels;
 /// Output channels per block of `kernels::dot_block` (how the weights were packed).
@@ -1042,6 +1162,25 @@ const SIGN_BIT: u8 = 0x80;
 #[inline(always)]
 fn to_offset_binary(v: i8) -> u8 {
     v as u8 ^ SIGN_BIT
+}
+/// A layer's input and output, `read_len` bytes from `read_at` and `write_len` from
+/// `write_at`, for regions that do not overlap (the plan's rule for layers not in place;
+/// each layer asserts its bounds at compile time).
+#[inline(always)]
+fn regions(
+    arena: &mut [u8; ARENA_BYTES],
+    read_at: usize,
+    read_len: usize,
+    write_at: usize,
+    write_len: usize,
+) -> (&[u8], &mut [u8]) {
+    if read_at < write_at {
+        let (low, high) = arena.split_at_mut(write_at);
+        (&low[read_at..read_at + read_len], &mut high[..write_len])
+    } else {
+        let (low, high) = arena.split_at_mut(read_at);
+        (&high[..read_len], &mut low[write_at..write_at + write_len])
+    }
 }
 /// The int8 value of a stored byte.
 #[inline(always)]

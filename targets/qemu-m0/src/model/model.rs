@@ -261,43 +261,42 @@ const _: () = assert!(CONV1_READ_AT + CONV1_IN_LEN * CONV1_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= CONV1_READ_AT || CONV1_READ_AT
+    + CONV1_IN_LEN * CONV1_IN_CHANNELS <= CONV1_WRITE_AT
+);
 /// conv1: Conv1d 16x1 -> 7x3, k3 s2 d1, relu (ONNX node `conv_a`). Reads arena 0..16, writes 16..37.
 fn conv1(arena: &mut [u8; ARENA_BYTES]) {
-    for position in 0..CONV1_OUT_LEN {
-        let start = CONV1_READ_AT + position * CONV1_STRIDE * CONV1_IN_CHANNELS;
-        let mut row = [0u8; CONV1_OUT_CHANNELS];
-        let window = &arena[start..start + CONV1_ROW_LEN];
+    let (input, output) = regions(
+        arena,
+        CONV1_READ_AT,
+        CONV1_IN_LEN * CONV1_IN_CHANNELS,
+        CONV1_WRITE_AT,
+        CONV1_OUT_LEN * CONV1_OUT_CHANNELS,
+    );
+    for (position, outputs) in output.chunks_exact_mut(CONV1_OUT_CHANNELS).enumerate() {
+        let start = position * CONV1_STRIDE * CONV1_IN_CHANNELS;
+        let window = &input[start..start + CONV1_ROW_LEN];
         let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CONV1_OUT_CHANNELS];
-        let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-        for (block, weights) in blocks
+        let mut last_sums = [0i32; CONV1_LAST_LANES];
+        kernels::dot_block(window, CONV1_WEIGHT, &mut last_sums);
+        for (((y, sum), bias), split) in outputs
             .iter_mut()
-            .zip(CONV1_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV1_ROW_LEN))
+            .zip(&last_sums)
+            .zip(CONV1_BIAS.iter())
+            .zip(CONV1_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, block);
-        }
-        let (last_block, _) = last.as_chunks_mut::<CONV1_LAST_LANES>();
-        let last_weights = CONV1_WEIGHT
-            .chunks_exact(CHANNEL_BLOCK * CONV1_ROW_LEN)
-            .remainder()
-            .chunks_exact(CONV1_LAST_LANES * CONV1_ROW_LEN);
-        for (block, weights) in last_block.iter_mut().zip(last_weights) {
-            kernels::dot_block(window, weights, block);
-        }
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV1_BIAS[c] + sums[c] - input_offset;
+            let acc = bias + sum - input_offset;
             *y = to_offset_binary(
                 requantize_split(
                     acc,
-                    &CONV1_SPLIT_MULTIPLIER[c],
+                    split,
                     CONV1_OUTPUT_ZERO_POINT,
                     CONV1_CLAMP_MIN,
                     CONV1_CLAMP_MAX,
                 ),
             );
         }
-        let at = CONV1_WRITE_AT + position * CONV1_OUT_CHANNELS;
-        arena[at..at + CONV1_OUT_CHANNELS].copy_from_slice(&row);
     }
 }
 const CONV2_IN_LEN: usize = 7;
@@ -344,48 +343,47 @@ const _: () = assert!(CONV2_READ_AT + CONV2_IN_LEN * CONV2_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV2_WRITE_AT + CONV2_OUT_LEN * CONV2_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV2_WRITE_AT + CONV2_OUT_LEN * CONV2_OUT_CHANNELS <= CONV2_READ_AT || CONV2_READ_AT
+    + CONV2_IN_LEN * CONV2_IN_CHANNELS <= CONV2_WRITE_AT
+);
 /// conv2: Conv1d 7x3 -> 5x2, k2 s1 d2, relu (ONNX node `conv_b`). Reads arena 16..37, writes 0..10.
 fn conv2(arena: &mut [u8; ARENA_BYTES]) {
-    for position in 0..CONV2_OUT_LEN {
-        let start = CONV2_READ_AT + position * CONV2_STRIDE * CONV2_IN_CHANNELS;
-        let mut row = [0u8; CONV2_OUT_CHANNELS];
+    let (input, output) = regions(
+        arena,
+        CONV2_READ_AT,
+        CONV2_IN_LEN * CONV2_IN_CHANNELS,
+        CONV2_WRITE_AT,
+        CONV2_OUT_LEN * CONV2_OUT_CHANNELS,
+    );
+    for (position, outputs) in output.chunks_exact_mut(CONV2_OUT_CHANNELS).enumerate() {
+        let start = position * CONV2_STRIDE * CONV2_IN_CHANNELS;
         let mut gathered = [0u8; CONV2_ROW_LEN];
         for (tap, taps) in gathered.chunks_exact_mut(CONV2_IN_CHANNELS).enumerate() {
             let at = start + tap * CONV2_DILATION * CONV2_IN_CHANNELS;
-            taps.copy_from_slice(&arena[at..at + CONV2_IN_CHANNELS]);
+            taps.copy_from_slice(&input[at..at + CONV2_IN_CHANNELS]);
         }
         let window = &gathered[..];
         let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-        let mut sums = [0i32; CONV2_OUT_CHANNELS];
-        let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-        for (block, weights) in blocks
+        let mut last_sums = [0i32; CONV2_LAST_LANES];
+        kernels::dot_block(window, CONV2_WEIGHT, &mut last_sums);
+        for (((y, sum), bias), split) in outputs
             .iter_mut()
-            .zip(CONV2_WEIGHT.chunks_exact(CHANNEL_BLOCK * CONV2_ROW_LEN))
+            .zip(&last_sums)
+            .zip(CONV2_BIAS.iter())
+            .zip(CONV2_SPLIT_MULTIPLIER.iter())
         {
-            kernels::dot_block(window, weights, block);
-        }
-        let (last_block, _) = last.as_chunks_mut::<CONV2_LAST_LANES>();
-        let last_weights = CONV2_WEIGHT
-            .chunks_exact(CHANNEL_BLOCK * CONV2_ROW_LEN)
-            .remainder()
-            .chunks_exact(CONV2_LAST_LANES * CONV2_ROW_LEN);
-        for (block, weights) in last_block.iter_mut().zip(last_weights) {
-            kernels::dot_block(window, weights, block);
-        }
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV2_BIAS[c] + sums[c] - input_offset;
+            let acc = bias + sum - input_offset;
             *y = to_offset_binary(
                 requantize_split(
                     acc,
-                    &CONV2_SPLIT_MULTIPLIER[c],
+                    split,
                     CONV2_OUTPUT_ZERO_POINT,
                     CONV2_CLAMP_MIN,
                     CONV2_CLAMP_MAX,
                 ),
             );
         }
-        let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
-        arena[at..at + CONV2_OUT_CHANNELS].copy_from_slice(&row);
     }
 }
 const DENSE1_IN_FEATURES: usize = 10;
@@ -431,38 +429,33 @@ const _: () = assert!(
 );
 /// dense1: Dense 10 -> 4, relu (ONNX node `fc_a`). Reads arena 0..10, writes 33..37.
 fn dense1(arena: &mut [u8; ARENA_BYTES]) {
-    let mut row = [0u8; DENSE1_OUT_CHANNELS];
-    let window = &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES];
+    let (window, outputs) = regions(
+        arena,
+        DENSE1_READ_AT,
+        DENSE1_IN_FEATURES,
+        DENSE1_WRITE_AT,
+        DENSE1_OUT_CHANNELS,
+    );
     let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; DENSE1_OUT_CHANNELS];
-    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-    for (block, weights) in blocks
+    let mut last_sums = [0i32; DENSE1_LAST_LANES];
+    kernels::dot_block(window, DENSE1_WEIGHT, &mut last_sums);
+    for (((y, sum), bias), split) in outputs
         .iter_mut()
-        .zip(DENSE1_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE1_ROW_LEN))
+        .zip(&last_sums)
+        .zip(DENSE1_BIAS.iter())
+        .zip(DENSE1_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, block);
-    }
-    let (last_block, _) = last.as_chunks_mut::<DENSE1_LAST_LANES>();
-    let last_weights = DENSE1_WEIGHT
-        .chunks_exact(CHANNEL_BLOCK * DENSE1_ROW_LEN)
-        .remainder()
-        .chunks_exact(DENSE1_LAST_LANES * DENSE1_ROW_LEN);
-    for (block, weights) in last_block.iter_mut().zip(last_weights) {
-        kernels::dot_block(window, weights, block);
-    }
-    for (c, y) in row.iter_mut().enumerate() {
-        let acc = DENSE1_BIAS[c] + sums[c] - input_offset;
+        let acc = bias + sum - input_offset;
         *y = to_offset_binary(
             requantize_split(
                 acc,
-                &DENSE1_SPLIT_MULTIPLIER[c],
+                split,
                 DENSE1_OUTPUT_ZERO_POINT,
                 DENSE1_CLAMP_MIN,
                 DENSE1_CLAMP_MAX,
             ),
         );
     }
-    arena[DENSE1_WRITE_AT..DENSE1_WRITE_AT + DENSE1_OUT_CHANNELS].copy_from_slice(&row);
 }
 const DENSE2_IN_FEATURES: usize = 4;
 const DENSE2_READ_AT: usize = 33;
@@ -505,38 +498,33 @@ const _: () = assert!(
 );
 /// dense2: Dense 4 -> 2, tanh (ONNX node `fc_b`). Reads arena 33..37, writes 0..2.
 fn dense2(arena: &mut [u8; ARENA_BYTES]) {
-    let mut row = [0u8; DENSE2_OUT_CHANNELS];
-    let window = &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES];
+    let (window, outputs) = regions(
+        arena,
+        DENSE2_READ_AT,
+        DENSE2_IN_FEATURES,
+        DENSE2_WRITE_AT,
+        DENSE2_OUT_CHANNELS,
+    );
     let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
-    let mut sums = [0i32; DENSE2_OUT_CHANNELS];
-    let (blocks, last) = sums.as_chunks_mut::<CHANNEL_BLOCK>();
-    for (block, weights) in blocks
+    let mut last_sums = [0i32; DENSE2_LAST_LANES];
+    kernels::dot_block(window, DENSE2_WEIGHT, &mut last_sums);
+    for (((y, sum), bias), split) in outputs
         .iter_mut()
-        .zip(DENSE2_WEIGHT.chunks_exact(CHANNEL_BLOCK * DENSE2_ROW_LEN))
+        .zip(&last_sums)
+        .zip(DENSE2_BIAS.iter())
+        .zip(DENSE2_SPLIT_MULTIPLIER.iter())
     {
-        kernels::dot_block(window, weights, block);
-    }
-    let (last_block, _) = last.as_chunks_mut::<DENSE2_LAST_LANES>();
-    let last_weights = DENSE2_WEIGHT
-        .chunks_exact(CHANNEL_BLOCK * DENSE2_ROW_LEN)
-        .remainder()
-        .chunks_exact(DENSE2_LAST_LANES * DENSE2_ROW_LEN);
-    for (block, weights) in last_block.iter_mut().zip(last_weights) {
-        kernels::dot_block(window, weights, block);
-    }
-    for (c, y) in row.iter_mut().enumerate() {
-        let acc = DENSE2_BIAS[c] + sums[c] - input_offset;
+        let acc = bias + sum - input_offset;
         *y = to_offset_binary(
             requantize_split(
                 acc,
-                &DENSE2_SPLIT_MULTIPLIER[c],
+                split,
                 DENSE2_OUTPUT_ZERO_POINT,
                 DENSE2_CLAMP_MIN,
                 DENSE2_CLAMP_MAX,
             ),
         );
     }
-    arena[DENSE2_WRITE_AT..DENSE2_WRITE_AT + DENSE2_OUT_CHANNELS].copy_from_slice(&row);
 }
 use tinylidar_runtime::kernels;
 /// Output channels per block of `kernels::dot_block` (how the weights were packed).
@@ -550,6 +538,25 @@ const SIGN_BIT: u8 = 0x80;
 #[inline(always)]
 fn to_offset_binary(v: i8) -> u8 {
     v as u8 ^ SIGN_BIT
+}
+/// A layer's input and output, `read_len` bytes from `read_at` and `write_len` from
+/// `write_at`, for regions that do not overlap (the plan's rule for layers not in place;
+/// each layer asserts its bounds at compile time).
+#[inline(always)]
+fn regions(
+    arena: &mut [u8; ARENA_BYTES],
+    read_at: usize,
+    read_len: usize,
+    write_at: usize,
+    write_len: usize,
+) -> (&[u8], &mut [u8]) {
+    if read_at < write_at {
+        let (low, high) = arena.split_at_mut(write_at);
+        (&low[read_at..read_at + read_len], &mut high[..write_len])
+    } else {
+        let (low, high) = arena.split_at_mut(read_at);
+        (&high[..read_len], &mut low[write_at..write_at + write_len])
+    }
 }
 /// The int8 value of a stored byte.
 #[inline(always)]
