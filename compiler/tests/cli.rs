@@ -146,29 +146,31 @@ fn target_host_writes_a_complete_crate_and_refuses_a_foreign_folder() {
 }
 
 /// The template and example crates carry a committed copy of `tiny_cnn.onnx` compiled to int8 so
-/// they build as they are; it must be what the compiler writes today. To refresh it after a code
-/// generator change: `cargo run -p tinylidar-compile -- tests/data/models/tiny_cnn.onnx -o
-/// targets/host/src/model/model.rs` and the same for the other folders this test lists.
+/// they build as they are; it must be what the compiler writes for them today (for a template, what
+/// `--target` writes, which gives `pico` and `qemu-m0` the Cortex-M0 loops). To refresh one after a
+/// code generator change: `cargo run -p tinylidar-compile -- tests/data/models/tiny_cnn.onnx
+/// --target T --out /tmp/T` and copy `/tmp/T/src/model/` over `targets/T/src/model/`
+/// (`-o examples/no_std/src/model/model.rs` for the no_std example).
 #[test]
 fn committed_default_models_are_current() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_default_model");
     let _ = std::fs::remove_dir_all(&dir);
     let output = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "-o"]).arg(dir.join("model.rs")).output().expect("runs");
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let fresh = files(&dir);
-    assert!(fresh.iter().any(|(name, _)| name == "model.rs"), "model.rs written");
-    for folder in [
-        "targets/host/src/model",
-        "targets/pico/src/model",
-        "targets/qemu-m0/src/model",
-        "targets/qemu-rv32/src/model",
-        "targets/esp32c3/src/model",
-        "targets/esp32s3/src/model",
-        "targets/jetson-ros/src/model",
-        "examples/no_std/src/model",
-    ] {
-        let committed = files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(folder));
-        assert!(committed == fresh, "{folder} is not what the compiler writes for tests/data/models/tiny_cnn.onnx today; regenerate it (see this test's doc)");
+    let plain = files(&dir);
+    assert!(plain.iter().any(|(name, _)| name == "model.rs"), "model.rs written");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let committed = |folder: &str| files(&root.join(folder));
+    assert!(committed("examples/no_std/src/model") == plain, "examples/no_std/src/model is not what the compiler writes for tests/data/models/tiny_cnn.onnx today; regenerate it (see this test's doc)");
+    for target in ["host", "pico", "qemu-m0", "qemu-rv32", "esp32c3", "esp32s3", "jetson-ros"] {
+        let out = dir.join(format!("target-{target}"));
+        let output = compiler().args(["tests/data/models/tiny_cnn.onnx", "--no-check", "--target", target, "--out"]).arg(&out).output().expect("runs");
+        assert!(output.status.success(), "--target {target}: {}", String::from_utf8_lossy(&output.stderr));
+        let folder = format!("targets/{target}/src/model");
+        assert!(
+            committed(&folder) == files(&out.join("src/model")),
+            "{folder} is not what `--target {target}` writes for tests/data/models/tiny_cnn.onnx today; regenerate it (see this test's doc)"
+        );
     }
 }
 
