@@ -79,7 +79,7 @@ fn generated_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_
 /// outputs of the portable module of the same calibration.
 #[test]
 fn cortex_m0_shaped_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_scan() {
-    assert_eq!(models::M0_MODELS.len(), 7, "every bundled model has a Cortex-M0-shaped module");
+    assert_eq!(models::M0_MODELS.len(), 8, "every bundled model and the tiny test model have a Cortex-M0-shaped module");
     for m0 in models::M0_MODELS {
         let portable = CompiledInt8Model::named(m0.name).expect("the portable module of the same model");
         let Calibrated { scans, graph } = calibrated(portable);

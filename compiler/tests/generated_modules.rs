@@ -55,8 +55,10 @@ fn onnx_files(folder: &Path, suffix: &str) -> Vec<PathBuf> {
 ///
 /// Models are compiled on parallel threads: calibration dominates and every model is independent.
 /// The models that also get a Cortex-M0-shaped int8 module (`<name>_int8_m0`, the same plan): the
-/// bundled ones, which `--target pico` builds.
-const CORTEX_M0_MODELS: [&str; 7] = ["mlp256_l", "mlp256_m", "mlp256_s", "tinylidarnet_l", "tinylidarnet_l_torch", "tinylidarnet_m", "tinylidarnet_s"];
+/// bundled ones, which `--target pico` builds, and the tiny test model (the templates' default,
+/// and the one with a dilated convolution).
+const CORTEX_M0_MODELS: [&str; 8] =
+    ["mlp256_l", "mlp256_m", "mlp256_s", "tinylidarnet_l", "tinylidarnet_l_torch", "tinylidarnet_m", "tinylidarnet_s", "tiny_cnn"];
 
 fn generate(out: &Path) {
     let scans_path = root().join("models/data/recorded_scans.mcap");
@@ -180,8 +182,8 @@ fn every_committed_module_is_declared_in_the_models_crate() {
     let modules: Vec<String> = file_names(&committed_dir()).into_iter().filter_map(|n| n.strip_suffix(".rs").map(str::to_string)).collect();
     assert_eq!(
         modules.len(),
-        32,
-        "8 float models in fp32 and int8, 4 pre-quantized fixtures for 2 runtimes, 1 float-I/O fixture, 7 Cortex-M0 shapes: {modules:?}"
+        33,
+        "8 float models in fp32 and int8, 4 pre-quantized fixtures for 2 runtimes, 1 float-I/O fixture, 8 Cortex-M0 shapes: {modules:?}"
     );
     let missing: Vec<&String> = modules.iter().filter(|m| !words.contains(m.as_str())).collect();
     assert!(missing.is_empty(), "modules not in the `bundled!` list of {}: {missing:?}", lib_path.display());

@@ -255,7 +255,8 @@ bundled! {
     floatio {
         tinylidarnet_l_int8_floatio_qdq_litert;
     }
-    // The Cortex-M0 shape (`<name>_int8_m0`, what `--target pico` builds) of every bundled model.
+    // The Cortex-M0 shape (`<name>_int8_m0`, what `--target pico` builds) of every bundled model
+    // and of the tiny test model (its dilated convolution takes the shape's gather path).
     cortex_m0 {
         mlp256_l mlp256_l_int8_m0 "models/mlp256_l.onnx";
         mlp256_m mlp256_m_int8_m0 "models/mlp256_m.onnx";
@@ -264,5 +265,6 @@ bundled! {
         tinylidarnet_l_torch tinylidarnet_l_torch_int8_m0 "models/tinylidarnet_l_torch.onnx";
         tinylidarnet_m tinylidarnet_m_int8_m0 "models/tinylidarnet_m.onnx";
         tinylidarnet_s tinylidarnet_s_int8_m0 "models/tinylidarnet_s.onnx";
+        tiny_cnn tiny_cnn_int8_m0 "tests/data/models/tiny_cnn.onnx";
     }
 }
