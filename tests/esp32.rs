@@ -197,7 +197,7 @@ fn esp32s3_crate_is_the_esp32c3_crate_but_for_its_board_files() {
 
 #[test]
 fn examples_esp32_l_are_what_the_compiler_emits_today() {
-    let int8 = emitted::l_int8_from_pico_example();
+    let int8 = emitted::l_int8_portable_as_model();
     for target in ["esp32c3", "esp32s3"] {
         let emitted = emit_relocated(target, &int8, "models/tinylidarnet_l.onnx");
         emitted::assert_example_is(&format!("{target}-l"), &emitted, "models/tinylidarnet_l.onnx", "esp32");

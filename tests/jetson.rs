@@ -27,7 +27,7 @@ const RECORDING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/data/record
 #[test]
 fn examples_jetson_ros_l_is_what_the_compiler_emits_today() {
     let model = "models/tinylidarnet_l.onnx";
-    let emitted = emitted::emit_relocated("jetson-ros", &emitted::l_int8_from_pico_example(), model);
+    let emitted = emitted::emit_relocated("jetson-ros", &emitted::l_int8_portable_as_model(), model);
     emitted::assert_example_is("jetson-ros-l", &emitted, model, "jetson");
 }
 

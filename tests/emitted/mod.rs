@@ -81,16 +81,20 @@ pub fn assert_example_is(example: &str, emitted: &[(String, Vec<u8>)], model: &s
     }
 }
 
-/// The int8 TinyLidarNet L module as `--target` embeds it (named `model`), read back from
-/// `examples/pico-l`, which tests/pico.rs holds against a fresh compile (the one calibration of L
-/// these tests pay for).
-pub fn l_int8_from_pico_example() -> codegen::Module {
-    let dir = root().join("examples/pico-l/src/model");
-    let text = std::fs::read_to_string(dir.join("model.rs")).expect("examples/pico-l has the L module");
+/// The portable int8 TinyLidarNet L module as `--target` embeds it for the targets that get the
+/// portable loops (esp32, jetson-ros): the committed `models/generated/modules/tinylidarnet_l_int8.rs`
+/// (which compiler/tests/generated_modules.rs holds against a fresh compile, the one calibration of
+/// L these tests pay for) under the name `--target` gives it, `model`. The name only names the
+/// weights file, so renaming that file is the whole difference; the examples these tests compare
+/// with were written by real compiles, so a missed difference fails them.
+pub fn l_int8_portable_as_model() -> codegen::Module {
+    let dir = root().join("models/generated/modules");
+    let text = std::fs::read_to_string(dir.join("tinylidarnet_l_int8.rs")).expect("the committed L int8 module");
+    let text = text.replace("tinylidarnet_l_int8.weights.bin", "model.weights.bin");
     codegen::Module {
         name: "model".into(),
         file: syn::parse_file(&text).expect("the L module parses"),
         text,
-        weights: std::fs::read(dir.join("model.weights.bin")).expect("its weights"),
+        weights: std::fs::read(dir.join("tinylidarnet_l_int8.weights.bin")).expect("its weights"),
     }
 }
