@@ -7,7 +7,7 @@ use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use mio::{Events, Poll, PollOpt, Ready, Token};
-use ros2_client::{Context, ContextOptions, MessageTypeName, Name, NodeName, NodeOptions, Publisher, Subscription};
+use ros2_client::{Context, ContextOptions, MessageInfo, MessageTypeName, Name, NodeName, NodeOptions, Publisher, Subscription};
 use rustdds::policy::{Durability, History, Reliability};
 use rustdds::{QosPolicies, QosPolicyBuilder, GUID};
 
@@ -83,13 +83,53 @@ pub fn run(params: &Params, driver: Driver, domain_id: u16, stop: &AtomicBool) -
 /// sleeping thread between arrival and command: without it, the node's p50 fell from 0.27-0.31 ms
 /// to 0.23-0.28 ms (`tinylidar-ros latency`, L int8, 40 and 400 Hz, on a 2-core VM).
 struct Ros2Scans<'a> {
-    subscription: &'a Subscription<LaserScan>,
-    poll: Poll,
-    events: Events,
-    last_error_log: Option<Instant>,
+    subscription: ReadySubscription<'a, LaserScan>,
     /// Why the subscription can no longer be read; the loop then stops.
     error: Option<String>,
     gaps: SequenceGaps<GUID>,
+}
+
+/// A subscription read when it has messages: mio's edge-triggered readiness, then every message
+/// there is. Messages that do not decode are reported (at most once a second) and skipped. Both the
+/// node's scan loop and [`take_each`] read their topics through it.
+struct ReadySubscription<'a, M: 'static> {
+    subscription: &'a Subscription<M>,
+    /// The topic's role in the log line (`scan`, `drive`).
+    what: &'static str,
+    poll: Poll,
+    events: Events,
+    last_error_log: Option<Instant>,
+}
+
+impl<'a, M: 'static + serde::de::DeserializeOwned> ReadySubscription<'a, M> {
+    fn new(subscription: &'a Subscription<M>, what: &'static str) -> Result<Self, String> {
+        let poll = Poll::new().map_err(|e| format!("mio: {e}"))?;
+        poll.register(subscription, Token(0), Ready::readable(), PollOpt::edge()).map_err(|e| format!("mio: {e}"))?;
+        Ok(ReadySubscription { subscription, what, poll, events: Events::with_capacity(4), last_error_log: None })
+    }
+
+    /// Sleeps until the subscription is readable or `timeout` passes, then calls `handle` with
+    /// every message there is until it returns false. Ok(false) if `handle` asked to stop.
+    fn wait(&mut self, timeout: Duration, mut handle: impl FnMut(M, MessageInfo) -> bool) -> Result<bool, String> {
+        self.poll.poll(&mut self.events, Some(timeout)).map_err(|e| format!("mio: {e}"))?;
+        // Edge-triggered: take everything there is.
+        loop {
+            match self.subscription.take() {
+                Ok(Some((message, info))) => {
+                    if !handle(message, info) {
+                        return Ok(false);
+                    }
+                }
+                Ok(None) => return Ok(true),
+                Err(error) => {
+                    if self.last_error_log.is_none_or(|at| at.elapsed() >= Duration::from_secs(1)) {
+                        eprintln!("tinylidar-ros: a message on the {} topic was dropped: {error}", self.what);
+                        self.last_error_log = Some(Instant::now());
+                    }
+                }
+            }
+        }
+    }
 }
 
 /// Counts the samples that never arrived, from each publisher's sequence numbers (DDS numbers a
@@ -124,35 +164,24 @@ impl<W: Eq + Hash> SequenceGaps<W> {
 
 impl<'a> Ros2Scans<'a> {
     fn new(subscription: &'a Subscription<LaserScan>) -> Result<Self, String> {
-        let poll = Poll::new().map_err(|e| format!("mio: {e}"))?;
-        poll.register(subscription, Token(0), Ready::readable(), PollOpt::edge()).map_err(|e| format!("mio: {e}"))?;
-        Ok(Ros2Scans { subscription, poll, events: Events::with_capacity(4), last_error_log: None, error: None, gaps: SequenceGaps::new() })
+        Ok(Ros2Scans { subscription: ReadySubscription::new(subscription, "scan")?, error: None, gaps: SequenceGaps::new() })
     }
 }
 
 impl ScanSource for Ros2Scans<'_> {
     fn wait(&mut self, timeout: Duration, queue: &mut VecDeque<Arrival>) -> bool {
-        if let Err(error) = self.poll.poll(&mut self.events, Some(timeout)) {
-            self.error = Some(format!("waiting for scans (mio): {error}"));
+        let gaps = &mut self.gaps;
+        let taken = self.subscription.wait(timeout, |scan, info| {
+            let sample = info.sample_identity();
+            gaps.saw(sample.writer_guid, i64::from(sample.sequence_number));
+            queue.push_back(Arrival { scan, received: Instant::now() });
+            true
+        });
+        if let Err(error) = taken {
+            self.error = Some(format!("waiting for scans ({error})"));
             return false;
         }
-        // Edge-triggered: take everything there is.
-        loop {
-            match self.subscription.take() {
-                Ok(Some((scan, info))) => {
-                    let sample = info.sample_identity();
-                    self.gaps.saw(sample.writer_guid, i64::from(sample.sequence_number));
-                    queue.push_back(Arrival { scan, received: Instant::now() });
-                }
-                Ok(None) => return true,
-                Err(error) => {
-                    if self.last_error_log.is_none_or(|at| at.elapsed() >= Duration::from_secs(1)) {
-                        eprintln!("tinylidar-ros: a message on the scan topic was dropped: {error}");
-                        self.last_error_log = Some(Instant::now());
-                    }
-                }
-            }
-        }
+        true
     }
 
     fn take_missed(&mut self) -> Option<u64> {
@@ -165,32 +194,14 @@ impl ScanSource for Ros2Scans<'_> {
 /// Messages that do not decode are reported (at most once a second) and skipped.
 pub fn take_each<M: 'static + serde::de::DeserializeOwned>(
     subscription: &Subscription<M>,
-    what: &str,
+    what: &'static str,
     keep_going: &dyn Fn() -> bool,
     mut handle: impl FnMut(M) -> bool,
 ) -> Result<(), String> {
-    let poll = Poll::new().map_err(|e| format!("mio: {e}"))?;
-    poll.register(subscription, Token(0), Ready::readable(), PollOpt::edge()).map_err(|e| format!("mio: {e}"))?;
-    let mut events = Events::with_capacity(4);
-    let mut last_error_log: Option<Instant> = None;
+    let mut subscription = ReadySubscription::new(subscription, what)?;
     while keep_going() {
-        poll.poll(&mut events, Some(RECEIVE_WAKEUP)).map_err(|e| format!("mio: {e}"))?;
-        // Edge-triggered: take everything there is.
-        loop {
-            match subscription.take() {
-                Ok(Some((message, _info))) => {
-                    if !handle(message) {
-                        return Ok(());
-                    }
-                }
-                Ok(None) => break,
-                Err(error) => {
-                    if last_error_log.is_none_or(|at| at.elapsed() >= Duration::from_secs(1)) {
-                        eprintln!("tinylidar-ros: a message on the {what} topic was dropped: {error}");
-                        last_error_log = Some(Instant::now());
-                    }
-                }
-            }
+        if !subscription.wait(RECEIVE_WAKEUP, |message, _info| handle(message))? {
+            return Ok(());
         }
     }
     Ok(())
