@@ -10,7 +10,10 @@
 //!   `sum(x w) = sum(u v) - 128 sum(u) - 128 sum(w)`; the last term is folded into the biases at
 //!   compile time ([`folded_biases`]), the middle one is one sum per window shared by every channel.
 //! - Requantization is the portable one, per output value, on the corrected sum; its result is
-//!   stored offset-binary.
+//!   stored offset-binary. Layers whose requantization ends in the fused ReLU at int8's bottom and
+//!   splits into 32-bit pieces ([`fused_relu`]: all of TinyLidarNet's and MLP256's hidden layers)
+//!   hand it to the kernel instead, `kernels::dot_blocks_relu` with the runtime's
+//!   `kernels::ReluChannel` per channel: on ARMv6-M the sums then never leave registers.
 
 use proc_macro2::{Ident, TokenStream};
 use quote::quote;
@@ -20,6 +23,7 @@ use super::int8::{describe, emit_requantization, uses_split};
 use super::{const_ident, ident, CodegenError, WeightsFile};
 use crate::ir::Activation;
 use crate::plan::ArenaStep;
+use crate::quantize::fixed::SPLIT_ACC_MAX;
 use crate::quantize::{QKind, QLayer, Requantization};
 
 /// Output channels per block: `tinylidar_runtime::kernels::M0_CHANNEL_BLOCK`, which the generated
@@ -50,6 +54,13 @@ pub fn folded_biases(bias: &[i32], weight: &[i8], row_len: usize) -> Vec<i32> {
     bias.iter().zip(weight.chunks_exact(row_len)).map(|(&b, row)| b - VALUE_OFFSET * row.iter().map(|&w| w as i32).sum::<i32>()).collect()
 }
 
+/// Does `layer` take the fused row kernel (`kernels::dot_blocks_relu`)? When its requantization
+/// is the split gemmlowp one and ends in int8's bottom as the ReLU (zero point and clamp -128, top
+/// 127), so a stored output is `clamp(scaled, 0, 255)`, and it has a whole block of channels.
+pub fn fused_relu(layer: &QLayer) -> bool {
+    uses_split(layer) && layer.output.zero_point == i8::MIN as i32 && layer.clamp == (i8::MIN, i8::MAX) && layer.kind.out_channels() >= CHANNEL_BLOCK
+}
+
 /// The header paragraph of a module in this shape.
 pub(super) fn header_notes() -> Vec<String> {
     vec![
@@ -57,19 +68,24 @@ pub(super) fn header_notes() -> Vec<String> {
         "Kernels: Cortex-M0 shape. Activations and weights are stored offset-binary (`u = x + 128` as a `u8`),".to_string(),
         "output channels go in blocks of 8 whose dot products `tinylidar_runtime::kernels::dot_block` computes".to_string(),
         "(assembly on ARMv6-M), and `sum(x w) = sum(u v) - 128 sum(u) - 128 sum(w)`, the last term folded into".to_string(),
-        "the biases. The bits are those of the portable module.".to_string(),
+        "the biases. Layers ending in the fused ReLU requantize inside the same kernel call".to_string(),
+        "(`kernels::dot_blocks_relu`, each channel a `kernels::ReluChannel`). The bits are those of the portable module.".to_string(),
     ]
 }
 
 /// The helpers this shape's layers share.
 pub(super) fn emit_helpers() -> TokenStream {
     let (block, offset) = (usize_literal(CHANNEL_BLOCK), int_literal(VALUE_OFFSET as i64));
+    let acc_max = proc_macro2::Literal::u32_unsuffixed(SPLIT_ACC_MAX);
     quote! {
         use tinylidar_runtime::kernels;
 
         /// Output channels per block of `kernels::dot_block` (how the weights were packed).
         const CHANNEL_BLOCK: usize = #block;
         const _: () = assert!(CHANNEL_BLOCK == kernels::M0_CHANNEL_BLOCK);
+        /// The accumulator up to which the compiler checked that each split channel saturates; the
+        /// runtime's `kernels::ReluChannel` must split at the same.
+        const _: () = assert!(kernels::SPLIT_ACC_MAX == #acc_max);
         /// Stored activations and weights are `v + VALUE_OFFSET`, as a `u8`.
         const VALUE_OFFSET: i32 = #offset;
         /// `v + 128` as a `u8` is `v`'s bits with the sign bit flipped.
@@ -131,6 +147,9 @@ fn channel_requant(layer: &QLayer, name: &str) -> ChannelRequant {
 /// last block from another; then each channel is corrected for the offsets, requantized and stored
 /// offset-binary.
 fn emit_row(layer: &QLayer, name: &str) -> TokenStream {
+    if fused_relu(layer) {
+        return emit_fused_row(layer, name);
+    }
     let [weight, bias, row_len, blocks, last_lanes] = ["WEIGHT", "BIAS", "ROW_LEN", "BLOCKS", "LAST_LANES"].map(|what| const_ident(name, what));
     let requant = channel_requant(layer, name);
     let call = &requant.call;
@@ -202,6 +221,32 @@ fn emit_row(layer: &QLayer, name: &str) -> TokenStream {
     }
 }
 
+/// One output row of a [`fused_relu`] layer: the whole blocks requantized by the kernel, then the
+/// narrower last block (if any) by the same `ReluChannel`s.
+fn emit_fused_row(layer: &QLayer, name: &str) -> TokenStream {
+    let [weight, row_len, blocks, last_lanes, channels] = ["WEIGHT", "ROW_LEN", "BLOCKS", "LAST_LANES", "CHANNELS"].map(|what| const_ident(name, what));
+    let offsets = quote! {
+        // sum(x w) = sum(u v) - VALUE_OFFSET sum(u) - VALUE_OFFSET sum(w); the last term is in the biases.
+    };
+    if layer.kind.out_channels() % CHANNEL_BLOCK == 0 {
+        return quote! {
+            #offsets
+            kernels::dot_blocks_relu(window, #weight, &#channels, outputs);
+        };
+    }
+    quote! {
+        #offsets
+        let input_offset = VALUE_OFFSET * kernels::dot_blocks_relu(window, #weight, &#channels, outputs);
+        // The narrower last block.
+        let mut last_sums = [0i32; #last_lanes];
+        kernels::dot_block(window, #weight.get(#blocks * CHANNEL_BLOCK * #row_len..).unwrap_or(&[]), &mut last_sums);
+        let last = outputs.iter_mut().zip(#channels.iter()).skip(#blocks * CHANNEL_BLOCK);
+        for ((y, channel), sum) in last.zip(&last_sums) {
+            *y = channel.output(sum - input_offset);
+        }
+    }
+}
+
 pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: &mut WeightsFile) -> Result<TokenStream, CodegenError> {
     let function = ident(name);
     let [read_at, write_at, weight, weight_at, bias, zero_point, clamp_min, clamp_max, out_channels, row_len, last_lanes] =
@@ -218,9 +263,16 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
     let clamp_doc = if layer.activation == Activation::Relu { " Output clamp: the fused ReLU (the zero point) and int8's top." } else { " Output clamp: int8's range." };
     let blocks = const_ident(name, "BLOCKS");
     let blocks_const = (channels >= CHANNEL_BLOCK).then(|| {
+        let whole = (fused_relu(layer) && channels % CHANNEL_BLOCK == 0).then(|| {
+            quote! {
+                // Every channel is in a whole block: the row kernel covers them all.
+                const _: () = assert!(#blocks * CHANNEL_BLOCK == #out_channels);
+            }
+        });
         quote! {
             /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
             const #blocks: usize = #out_channels / CHANNEL_BLOCK;
+            #whole
         }
     });
     let last_const = (channels % CHANNEL_BLOCK != 0).then(|| {
@@ -231,6 +283,37 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
         }
     });
     let row_body = emit_row(layer, name);
+    let bias_doc = quote! {
+        /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+        /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
+    };
+    let biases_and_requant = if fused_relu(layer) {
+        let [multiplier, shift, channels] = ["MULTIPLIER", "SHIFT", "CHANNELS"].map(|what| const_ident(name, what));
+        let multipliers = i32_vector(&layer.requant.iter().map(|r| r.multiplier).collect::<Vec<_>>());
+        let shifts = i32_vector(&layer.requant.iter().map(|r| r.shift).collect::<Vec<_>>());
+        quote! {
+            #bias_doc
+            const #bias: [i32; #out_channels] = #biases;
+            /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
+            const #multiplier: [i32; #out_channels] = #multipliers;
+            const #shift: [i32; #out_channels] = #shifts;
+            /// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+            /// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+            static #channels: [kernels::ReluChannel; #out_channels] = kernels::relu_channels(&#bias, &#multiplier, &#shift);
+        }
+    } else {
+        quote! {
+            #bias_doc
+            static #bias: [i32; #out_channels] = #biases;
+            #requant_consts
+        }
+    };
+    let fused_assert = fused_relu(layer).then(|| {
+        quote! {
+            // The row kernel stores `clamp(scaled, 0, 255)`: right for this zero point and clamp only.
+            const _: () = assert!(#zero_point == i8::MIN as i32 && #clamp_min == i8::MIN as i32 && #clamp_max == i8::MAX as i32);
+        }
+    });
     let common = quote! {
         const #read_at: usize = #read_v;
         const #write_at: usize = #write_v;
@@ -242,14 +325,12 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
         /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
         const #weight_at: usize = #at;
         static #weight: &[u8] = weights(#weight_at, #out_channels * #row_len);
-        /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
-        /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-        static #bias: [i32; #out_channels] = #biases;
-        #requant_consts
+        #biases_and_requant
         const #zero_point: i32 = #zero_v;
         #[doc = #clamp_doc]
         const #clamp_min: i32 = #min_v;
         const #clamp_max: i32 = #max_v;
+        #fused_assert
     };
     Ok(match layer.kind {
         QKind::Conv1d { in_len, in_channels, kernel, stride, dilation, .. } => {
@@ -384,6 +465,32 @@ mod tests {
         assert_eq!(&packed[..8], &(0..8).map(|c| stored(c, 0)).collect::<Vec<_>>()[..]);
         assert_eq!(&packed[8..16], &(0..8).map(|c| stored(c, 1)).collect::<Vec<_>>()[..]);
         assert_eq!(&packed[24..], &[stored(8, 0), stored(9, 0), stored(8, 1), stored(9, 1), stored(8, 2), stored(9, 2)]);
+    }
+
+    /// The compiler checked each split channel's saturation with its own `SplitMultiplier`; the
+    /// runtime's `ReluChannel`, which the fused kernel uses, must be the same split and give the
+    /// reference requantization's byte.
+    #[test]
+    fn the_runtimes_relu_channels_split_as_the_compiler_checked() {
+        use crate::quantize::fixed::{QuantizedMultiplier, SplitMultiplier};
+        use tinylidar_runtime::kernels::ReluChannel;
+        let mut checked = 0;
+        for real in [0.00031, 0.0021, 0.0047, 0.013, 0.029, 0.061, 0.097] {
+            let q = QuantizedMultiplier::from_real(real);
+            let Some(split) = SplitMultiplier::new(q) else { continue };
+            let channel = ReluChannel::new(-5, q.multiplier, q.shift);
+            assert_eq!(
+                (channel.low, channel.middle, channel.high, channel.rounding, channel.shift),
+                (split.low, split.middle, split.high, split.rounding, split.shift),
+                "{real}"
+            );
+            for acc in (-300..200_000).step_by(7) {
+                let want = (q.apply(acc) + i8::MIN as i32).clamp(i8::MIN as i32, i8::MAX as i32) - i8::MIN as i32;
+                assert_eq!(channel.output(acc + 5) as i32, want, "{real}, acc {acc}");
+            }
+            checked += 1;
+        }
+        assert!(checked >= 5, "only {checked} scales have the split form");
     }
 
     #[test]

@@ -32,7 +32,10 @@ pub(super) fn emit_body(plan: &ArenaPlan, names: &[String], weights: &mut Weight
         })
         .collect::<Result<Vec<_>, _>>()?;
     let uses = |rule: Requantization| plan.graph.layers.iter().any(|l| l.requantization == rule);
-    let split = plan.graph.layers.iter().any(uses_split);
+    // Layers in the Cortex-M0 shape's fused ReLU form requantize with the runtime's
+    // `kernels::ReluChannel`, not the module's split helpers.
+    let fused = |l: &QLayer| kernels == Kernels::CortexM0 && blocked::fused_relu(l);
+    let split = plan.graph.layers.iter().any(|l| uses_split(l) && !fused(l));
     let wide = plan.graph.layers.iter().any(|l| l.requantization == Requantization::Gemmlowp && !uses_split(l));
     let fixed = emit_fixed_point(wide, split, kernels);
     let exact = uses(Requantization::RoundedDouble).then(emit_exact_f64_rounding);

@@ -19,7 +19,8 @@
 //! Kernels: Cortex-M0 shape. Activations and weights are stored offset-binary (`u = x + 128` as a `u8`),
 //! output channels go in blocks of 8 whose dot products `tinylidar_runtime::kernels::dot_block` computes
 //! (assembly on ARMv6-M), and `sum(x w) = sum(u v) - 128 sum(u) - 128 sum(w)`, the last term folded into
-//! the biases. The bits are those of the portable module.
+//! the biases. Layers ending in the fused ReLU requantize inside the same kernel call
+//! (`kernels::dot_blocks_relu`, each channel a `kernels::ReluChannel`). The bits are those of the portable module.
 //!
 //! Layers:
 //!
@@ -222,6 +223,7 @@ const DENSE1_OUT_CHANNELS: usize = 256;
 const DENSE1_ROW_LEN: usize = 541;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const DENSE1_BLOCKS: usize = DENSE1_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(DENSE1_BLOCKS * CHANNEL_BLOCK == DENSE1_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const DENSE1_WEIGHT_AT: usize = 0;
@@ -231,7 +233,7 @@ static DENSE1_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
     -70, 102, 206, -326, -516, 506, -494, -106, -227, -905, -746, -292, -100, -43, 358, 273, 351,
     1186, 102, 431, -146, -417, 756, -684, -288, 1573, 928, 109, 582, -560, 200, 129, -917, -196,
     -474, -410, -512, 478, 219, -554, -387, 530, 166, 310, -856, 216, 443, 291, 1005, 304, -796,
@@ -304,9 +306,10 @@ const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -10, -11, -11, -10, -10, -11, -10, -10, -10, -10, -10, -10, -10, -10, -10, -10, -11, -10, -10,
     -10, -10, -10, -11, -11, -10, -10, -10, -10,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static DENSE1_CHANNELS: [kernels::ReluChannel; DENSE1_OUT_CHANNELS] = kernels::relu_channels(
+    &DENSE1_BIAS,
     &DENSE1_MULTIPLIER,
     &DENSE1_SHIFT,
 );
@@ -314,6 +317,10 @@ const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
 const DENSE1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE1_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE1_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE1_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE1_ROW_LEN == DENSE1_IN_FEATURES);
 const _: () = assert!(
     DENSE1_READ_AT + DENSE1_IN_FEATURES <= ARENA_BYTES && DENSE1_WRITE_AT +
@@ -332,26 +339,7 @@ fn dense1(arena: &mut [u8; ARENA_BYTES]) {
         DENSE1_WRITE_AT,
         DENSE1_OUT_CHANNELS,
     );
-    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE1_BLOCKS];
-    let input_offset = VALUE_OFFSET
-        * kernels::dot_blocks(window, DENSE1_WEIGHT, &mut sums);
-    for (((y, sum), bias), split) in outputs
-        .iter_mut()
-        .zip(sums.as_flattened())
-        .zip(DENSE1_BIAS.iter())
-        .zip(DENSE1_SPLIT_MULTIPLIER.iter())
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE1_OUTPUT_ZERO_POINT,
-                DENSE1_CLAMP_MIN,
-                DENSE1_CLAMP_MAX,
-            ),
-        );
-    }
+    kernels::dot_blocks_relu(window, DENSE1_WEIGHT, &DENSE1_CHANNELS, outputs);
 }
 const DENSE2_IN_FEATURES: usize = 256;
 const DENSE2_READ_AT: usize = 541;
@@ -360,6 +348,7 @@ const DENSE2_OUT_CHANNELS: usize = 256;
 const DENSE2_ROW_LEN: usize = 256;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const DENSE2_BLOCKS: usize = DENSE2_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(DENSE2_BLOCKS * CHANNEL_BLOCK == DENSE2_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const DENSE2_WEIGHT_AT: usize = 138496;
@@ -369,7 +358,7 @@ static DENSE2_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
     287, 32, -26, -30, -374, -189, 186, -50, 38, -17, 158, 255, 105, 64, -58, -6, 47, 105, -126,
     -49, -360, -383, 233, 14, 231, -373, -91, -253, 21, 291, 189, -113, -175, 23, 141, 26, 126, 78,
     -272, -210, -62, 82, -450, -183, -246, -243, 304, 143, 239, -105, 189, 136, -348, 33, 97, 205,
@@ -438,9 +427,10 @@ const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE2_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE2_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static DENSE2_CHANNELS: [kernels::ReluChannel; DENSE2_OUT_CHANNELS] = kernels::relu_channels(
+    &DENSE2_BIAS,
     &DENSE2_MULTIPLIER,
     &DENSE2_SHIFT,
 );
@@ -448,6 +438,10 @@ const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE2_CLAMP_MIN: i32 = -128;
 const DENSE2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE2_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE2_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE2_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE2_ROW_LEN == DENSE2_IN_FEATURES);
 const _: () = assert!(
     DENSE2_READ_AT + DENSE2_IN_FEATURES <= ARENA_BYTES && DENSE2_WRITE_AT +
@@ -466,26 +460,7 @@ fn dense2(arena: &mut [u8; ARENA_BYTES]) {
         DENSE2_WRITE_AT,
         DENSE2_OUT_CHANNELS,
     );
-    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE2_BLOCKS];
-    let input_offset = VALUE_OFFSET
-        * kernels::dot_blocks(window, DENSE2_WEIGHT, &mut sums);
-    for (((y, sum), bias), split) in outputs
-        .iter_mut()
-        .zip(sums.as_flattened())
-        .zip(DENSE2_BIAS.iter())
-        .zip(DENSE2_SPLIT_MULTIPLIER.iter())
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE2_OUTPUT_ZERO_POINT,
-                DENSE2_CLAMP_MIN,
-                DENSE2_CLAMP_MAX,
-            ),
-        );
-    }
+    kernels::dot_blocks_relu(window, DENSE2_WEIGHT, &DENSE2_CHANNELS, outputs);
 }
 const DENSE3_IN_FEATURES: usize = 256;
 const DENSE3_READ_AT: usize = 0;
@@ -560,6 +535,9 @@ use tinylidar_runtime::kernels;
 /// Output channels per block of `kernels::dot_block` (how the weights were packed).
 const CHANNEL_BLOCK: usize = 8;
 const _: () = assert!(CHANNEL_BLOCK == kernels::M0_CHANNEL_BLOCK);
+/// The accumulator up to which the compiler checked that each split channel saturates; the
+/// runtime's `kernels::ReluChannel` must split at the same.
+const _: () = assert!(kernels::SPLIT_ACC_MAX == 2097151);
 /// Stored activations and weights are `v + VALUE_OFFSET`, as a `u8`.
 const VALUE_OFFSET: i32 = 128;
 /// `v + 128` as a `u8` is `v`'s bits with the sign bit flipped.

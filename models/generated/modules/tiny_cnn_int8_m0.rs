@@ -19,7 +19,8 @@
 //! Kernels: Cortex-M0 shape. Activations and weights are stored offset-binary (`u = x + 128` as a `u8`),
 //! output channels go in blocks of 8 whose dot products `tinylidar_runtime::kernels::dot_block` computes
 //! (assembly on ARMv6-M), and `sum(x w) = sum(u v) - 128 sum(u) - 128 sum(w)`, the last term folded into
-//! the biases. The bits are those of the portable module.
+//! the biases. Layers ending in the fused ReLU requantize inside the same kernel call
+//! (`kernels::dot_blocks_relu`, each channel a `kernels::ReluChannel`). The bits are those of the portable module.
 //!
 //! Layers:
 //!
@@ -530,6 +531,9 @@ use tinylidar_runtime::kernels;
 /// Output channels per block of `kernels::dot_block` (how the weights were packed).
 const CHANNEL_BLOCK: usize = 8;
 const _: () = assert!(CHANNEL_BLOCK == kernels::M0_CHANNEL_BLOCK);
+/// The accumulator up to which the compiler checked that each split channel saturates; the
+/// runtime's `kernels::ReluChannel` must split at the same.
+const _: () = assert!(kernels::SPLIT_ACC_MAX == 2097151);
 /// Stored activations and weights are `v + VALUE_OFFSET`, as a `u8`.
 const VALUE_OFFSET: i32 = 128;
 /// `v + 128` as a `u8` is `v`'s bits with the sign bit flipped.

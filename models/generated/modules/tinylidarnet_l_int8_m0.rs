@@ -19,7 +19,8 @@
 //! Kernels: Cortex-M0 shape. Activations and weights are stored offset-binary (`u = x + 128` as a `u8`),
 //! output channels go in blocks of 8 whose dot products `tinylidar_runtime::kernels::dot_block` computes
 //! (assembly on ARMv6-M), and `sum(x w) = sum(u v) - 128 sum(u) - 128 sum(w)`, the last term folded into
-//! the biases. The bits are those of the portable module.
+//! the biases. Layers ending in the fused ReLU requantize inside the same kernel call
+//! (`kernels::dot_blocks_relu`, each channel a `kernels::ReluChannel`). The bits are those of the portable module.
 //!
 //! Layers:
 //!
@@ -241,6 +242,7 @@ const CONV1_OUT_CHANNELS: usize = 24;
 const CONV1_ROW_LEN: usize = 10;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const CONV1_BLOCKS: usize = CONV1_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(CONV1_BLOCKS * CHANNEL_BLOCK == CONV1_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV1_WEIGHT_AT: usize = 0;
@@ -250,7 +252,7 @@ static CONV1_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
     896, 94, 48, 143, 30, -13, 59, -21, 140, 71, -113, 925, -179, -5, 12, 69, 85, 102, -121, 59,
     613, 124, 383, -20,
 ];
@@ -264,9 +266,10 @@ const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
 const CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV1_SPLIT_MULTIPLIER: [SplitMultiplier; CONV1_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV1_CHANNELS: [kernels::ReluChannel; CONV1_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV1_BIAS,
     &CONV1_MULTIPLIER,
     &CONV1_SHIFT,
 );
@@ -274,6 +277,10 @@ const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV1_CLAMP_MIN: i32 = -128;
 const CONV1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV1_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV1_CLAMP_MIN == i8::MIN as i32 &&
+    CONV1_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV1_ROW_LEN == CONV1_KERNEL * CONV1_IN_CHANNELS);
 const _: () = assert!(
     (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
@@ -299,26 +306,7 @@ fn conv1(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV1_OUT_CHANNELS).enumerate() {
         let start = position * CONV1_STRIDE * CONV1_IN_CHANNELS;
         let window = &input[start..start + CONV1_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV1_BLOCKS];
-        let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV1_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV1_BIAS.iter())
-            .zip(CONV1_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV1_OUTPUT_ZERO_POINT,
-                    CONV1_CLAMP_MIN,
-                    CONV1_CLAMP_MAX,
-                ),
-            );
-        }
+        kernels::dot_blocks_relu(window, CONV1_WEIGHT, &CONV1_CHANNELS, outputs);
     }
 }
 const CONV2_IN_LEN: usize = 268;
@@ -344,7 +332,7 @@ static CONV2_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
     -386, 545, -220, 577, 457, 106, 32, -86, 140, 291, 202, 44, 180, 239, 201, 409, 708, -234, 372,
     368, 880, 21, 83, 414, -81, 180, -104, -422, 665, 144, 93, -72, 108, 81, 571, -197,
 ];
@@ -361,9 +349,10 @@ const CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
     -10, -9, -9, -9, -9, -10, -10, -9, -9, -9, -10, -9, -10, -10, -9, -9, -9, -10, -10, -10, -9, -9,
     -9, -9, -9, -10, -10, -9, -9, -10, -9, -10, -10, -10, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV2_SPLIT_MULTIPLIER: [SplitMultiplier; CONV2_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV2_CHANNELS: [kernels::ReluChannel; CONV2_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV2_BIAS,
     &CONV2_MULTIPLIER,
     &CONV2_SHIFT,
 );
@@ -371,6 +360,10 @@ const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
 const CONV2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV2_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV2_CLAMP_MIN == i8::MIN as i32 &&
+    CONV2_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV2_ROW_LEN == CONV2_KERNEL * CONV2_IN_CHANNELS);
 const _: () = assert!(
     (CONV2_OUT_LEN - 1) * CONV2_STRIDE + (CONV2_KERNEL - 1) * CONV2_DILATION <
@@ -388,26 +381,8 @@ fn conv2(arena: &mut [u8; ARENA_BYTES]) {
         let mut row = [0u8; CONV2_OUT_CHANNELS];
         let outputs = &mut row[..];
         let window = &arena[start..start + CONV2_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV2_BLOCKS];
         let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV2_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV2_BIAS.iter())
-            .zip(CONV2_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV2_OUTPUT_ZERO_POINT,
-                    CONV2_CLAMP_MIN,
-                    CONV2_CLAMP_MAX,
-                ),
-            );
-        }
+            * kernels::dot_blocks_relu(window, CONV2_WEIGHT, &CONV2_CHANNELS, outputs);
         let mut last_sums = [0i32; CONV2_LAST_LANES];
         kernels::dot_block(
             window,
@@ -416,23 +391,12 @@ fn conv2(arena: &mut [u8; ARENA_BYTES]) {
                 .unwrap_or(&[]),
             &mut last_sums,
         );
-        for (((y, sum), bias), split) in outputs
+        let last = outputs
             .iter_mut()
-            .skip(CONV2_BLOCKS * CHANNEL_BLOCK)
-            .zip(&last_sums)
-            .zip(CONV2_BIAS.iter().skip(CONV2_BLOCKS * CHANNEL_BLOCK))
-            .zip(CONV2_SPLIT_MULTIPLIER.iter().skip(CONV2_BLOCKS * CHANNEL_BLOCK))
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV2_OUTPUT_ZERO_POINT,
-                    CONV2_CLAMP_MIN,
-                    CONV2_CLAMP_MAX,
-                ),
-            );
+            .zip(CONV2_CHANNELS.iter())
+            .skip(CONV2_BLOCKS * CHANNEL_BLOCK);
+        for ((y, channel), sum) in last.zip(&last_sums) {
+            *y = channel.output(sum - input_offset);
         }
         let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
         arena[at..at + CONV2_OUT_CHANNELS].copy_from_slice(&row);
@@ -450,6 +414,7 @@ const CONV3_OUT_CHANNELS: usize = 48;
 const CONV3_ROW_LEN: usize = 144;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const CONV3_BLOCKS: usize = CONV3_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(CONV3_BLOCKS * CHANNEL_BLOCK == CONV3_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV3_WEIGHT_AT: usize = 7152;
@@ -459,7 +424,7 @@ static CONV3_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
     -264, 661, -80, 227, 44, 253, -229, 39, 107, 89, 145, 106, 723, 109, -13, 16, 13, -22, 242, 30,
     -89, 392, 237, 114, -71, -7, -188, -158, 147, -245, -47, -48, -35, -84, 56, 122, 63, 545, 141,
     91, 41, 222, 181, 62, -358, 353, 864, 32,
@@ -478,9 +443,10 @@ const CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV3_SPLIT_MULTIPLIER: [SplitMultiplier; CONV3_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV3_CHANNELS: [kernels::ReluChannel; CONV3_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV3_BIAS,
     &CONV3_MULTIPLIER,
     &CONV3_SHIFT,
 );
@@ -488,6 +454,10 @@ const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV3_CLAMP_MIN: i32 = -128;
 const CONV3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV3_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV3_CLAMP_MIN == i8::MIN as i32 &&
+    CONV3_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV3_ROW_LEN == CONV3_KERNEL * CONV3_IN_CHANNELS);
 const _: () = assert!(
     (CONV3_OUT_LEN - 1) * CONV3_STRIDE + (CONV3_KERNEL - 1) * CONV3_DILATION <
@@ -513,26 +483,7 @@ fn conv3(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV3_OUT_CHANNELS).enumerate() {
         let start = position * CONV3_STRIDE * CONV3_IN_CHANNELS;
         let window = &input[start..start + CONV3_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV3_BLOCKS];
-        let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV3_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV3_BIAS.iter())
-            .zip(CONV3_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV3_OUTPUT_ZERO_POINT,
-                    CONV3_CLAMP_MIN,
-                    CONV3_CLAMP_MAX,
-                ),
-            );
-        }
+        kernels::dot_blocks_relu(window, CONV3_WEIGHT, &CONV3_CHANNELS, outputs);
     }
 }
 const CONV4_IN_LEN: usize = 32;
@@ -547,6 +498,7 @@ const CONV4_OUT_CHANNELS: usize = 64;
 const CONV4_ROW_LEN: usize = 144;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const CONV4_BLOCKS: usize = CONV4_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(CONV4_BLOCKS * CHANNEL_BLOCK == CONV4_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV4_WEIGHT_AT: usize = 14064;
@@ -556,7 +508,7 @@ static CONV4_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
     11, 68, -175, 40, 206, 108, -218, -134, -19, 99, -117, 131, 175, 24, 551, 180, -23, 584, -277,
     357, 237, 347, 185, 246, -84, 27, 257, 126, 60, 12, -126, -55, -81, -30, 152, -173, -190, -90,
     -107, 235, 54, 45, 354, 185, -160, -86, 23, 794, -100, 64, -114, 119, 180, 9, 90, -125, -190,
@@ -580,9 +532,10 @@ const CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -8, -8, -9, -8, -9, -8,
     -8, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV4_SPLIT_MULTIPLIER: [SplitMultiplier; CONV4_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV4_CHANNELS: [kernels::ReluChannel; CONV4_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV4_BIAS,
     &CONV4_MULTIPLIER,
     &CONV4_SHIFT,
 );
@@ -590,6 +543,10 @@ const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV4_CLAMP_MIN: i32 = -128;
 const CONV4_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV4_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV4_CLAMP_MIN == i8::MIN as i32 &&
+    CONV4_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV4_ROW_LEN == CONV4_KERNEL * CONV4_IN_CHANNELS);
 const _: () = assert!(
     (CONV4_OUT_LEN - 1) * CONV4_STRIDE + (CONV4_KERNEL - 1) * CONV4_DILATION <
@@ -615,26 +572,7 @@ fn conv4(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV4_OUT_CHANNELS).enumerate() {
         let start = position * CONV4_STRIDE * CONV4_IN_CHANNELS;
         let window = &input[start..start + CONV4_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV4_BLOCKS];
-        let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV4_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV4_BIAS.iter())
-            .zip(CONV4_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV4_OUTPUT_ZERO_POINT,
-                    CONV4_CLAMP_MIN,
-                    CONV4_CLAMP_MAX,
-                ),
-            );
-        }
+        kernels::dot_blocks_relu(window, CONV4_WEIGHT, &CONV4_CHANNELS, outputs);
     }
 }
 const CONV5_IN_LEN: usize = 30;
@@ -649,6 +587,7 @@ const CONV5_OUT_CHANNELS: usize = 64;
 const CONV5_ROW_LEN: usize = 192;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const CONV5_BLOCKS: usize = CONV5_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(CONV5_BLOCKS * CHANNEL_BLOCK == CONV5_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV5_WEIGHT_AT: usize = 23280;
@@ -658,7 +597,7 @@ static CONV5_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
     59, 31, 255, 122, 115, -24, -177, 204, -75, 1340, 67, 230, -211, -5, -189, 98, 898, 713, 364,
     329, 947, 353, 1074, 326, 627, -105, -96, 97, 10, 243, 20, 102, 132, 116, 255, 233, 1406, 33,
     259, -91, 568, 122, 72, 325, 156, -141, -132, 185, 172, -59, 388, 80, 578, 405, 122, 43, -47,
@@ -682,9 +621,10 @@ const CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV5_SPLIT_MULTIPLIER: [SplitMultiplier; CONV5_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV5_CHANNELS: [kernels::ReluChannel; CONV5_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV5_BIAS,
     &CONV5_MULTIPLIER,
     &CONV5_SHIFT,
 );
@@ -692,6 +632,10 @@ const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV5_CLAMP_MIN: i32 = -128;
 const CONV5_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV5_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV5_CLAMP_MIN == i8::MIN as i32 &&
+    CONV5_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV5_ROW_LEN == CONV5_KERNEL * CONV5_IN_CHANNELS);
 const _: () = assert!(
     (CONV5_OUT_LEN - 1) * CONV5_STRIDE + (CONV5_KERNEL - 1) * CONV5_DILATION <
@@ -717,26 +661,7 @@ fn conv5(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV5_OUT_CHANNELS).enumerate() {
         let start = position * CONV5_STRIDE * CONV5_IN_CHANNELS;
         let window = &input[start..start + CONV5_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV5_BLOCKS];
-        let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV5_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV5_BIAS.iter())
-            .zip(CONV5_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV5_OUTPUT_ZERO_POINT,
-                    CONV5_CLAMP_MIN,
-                    CONV5_CLAMP_MAX,
-                ),
-            );
-        }
+        kernels::dot_blocks_relu(window, CONV5_WEIGHT, &CONV5_CHANNELS, outputs);
     }
 }
 const DENSE1_IN_FEATURES: usize = 1792;
@@ -757,7 +682,7 @@ static DENSE1_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
     -34, 314, 142, 876, -531, -809, 523, -260, 797, -245, 68, -71, -257, -25, 153, 197, -47, 408,
     -819, 441, -14, 150, -658, 164, -43, 65, -247, 469, 561, 699, -1046, -591, 1339, -645, -128,
     785, 225, 497, 5, -1545, 387, 447, -1483, -76, 309, 691, 556, -805, 193, -176, 341, -172, 1285,
@@ -790,9 +715,10 @@ const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -8, -9, -10, -9, -9, -10, -9, -9, -9, -10, -10, -9, -9, -9, -9, -10, -10, -9, -9, -10, -9, -9,
     -9, -9, -9, -9, -10, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static DENSE1_CHANNELS: [kernels::ReluChannel; DENSE1_OUT_CHANNELS] = kernels::relu_channels(
+    &DENSE1_BIAS,
     &DENSE1_MULTIPLIER,
     &DENSE1_SHIFT,
 );
@@ -800,6 +726,10 @@ const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
 const DENSE1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE1_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE1_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE1_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE1_ROW_LEN == DENSE1_IN_FEATURES);
 const _: () = assert!(
     DENSE1_READ_AT + DENSE1_IN_FEATURES <= ARENA_BYTES && DENSE1_WRITE_AT +
@@ -818,26 +748,8 @@ fn dense1(arena: &mut [u8; ARENA_BYTES]) {
         DENSE1_WRITE_AT,
         DENSE1_OUT_CHANNELS,
     );
-    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE1_BLOCKS];
     let input_offset = VALUE_OFFSET
-        * kernels::dot_blocks(window, DENSE1_WEIGHT, &mut sums);
-    for (((y, sum), bias), split) in outputs
-        .iter_mut()
-        .zip(sums.as_flattened())
-        .zip(DENSE1_BIAS.iter())
-        .zip(DENSE1_SPLIT_MULTIPLIER.iter())
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE1_OUTPUT_ZERO_POINT,
-                DENSE1_CLAMP_MIN,
-                DENSE1_CLAMP_MAX,
-            ),
-        );
-    }
+        * kernels::dot_blocks_relu(window, DENSE1_WEIGHT, &DENSE1_CHANNELS, outputs);
     let mut last_sums = [0i32; DENSE1_LAST_LANES];
     kernels::dot_block(
         window,
@@ -846,23 +758,12 @@ fn dense1(arena: &mut [u8; ARENA_BYTES]) {
             .unwrap_or(&[]),
         &mut last_sums,
     );
-    for (((y, sum), bias), split) in outputs
+    let last = outputs
         .iter_mut()
-        .skip(DENSE1_BLOCKS * CHANNEL_BLOCK)
-        .zip(&last_sums)
-        .zip(DENSE1_BIAS.iter().skip(DENSE1_BLOCKS * CHANNEL_BLOCK))
-        .zip(DENSE1_SPLIT_MULTIPLIER.iter().skip(DENSE1_BLOCKS * CHANNEL_BLOCK))
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE1_OUTPUT_ZERO_POINT,
-                DENSE1_CLAMP_MIN,
-                DENSE1_CLAMP_MAX,
-            ),
-        );
+        .zip(DENSE1_CHANNELS.iter())
+        .skip(DENSE1_BLOCKS * CHANNEL_BLOCK);
+    for ((y, channel), sum) in last.zip(&last_sums) {
+        *y = channel.output(sum - input_offset);
     }
 }
 const DENSE2_IN_FEATURES: usize = 100;
@@ -883,7 +784,7 @@ static DENSE2_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
     67, -51, 170, 81, -628, -161, 413, 518, 277, 78, -866, 90, 239, -238, -54, -176, -456, -167,
     105, 240, -82, 849, -69, 750, 76, 127, 290, 222, -169, -458, -41, 54, 320, -532, 112, -219, 195,
     -112, 111, 456, -104, -135, 193, -239, -283, 20, -169, -52, 230, 433,
@@ -904,9 +805,10 @@ const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE2_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE2_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static DENSE2_CHANNELS: [kernels::ReluChannel; DENSE2_OUT_CHANNELS] = kernels::relu_channels(
+    &DENSE2_BIAS,
     &DENSE2_MULTIPLIER,
     &DENSE2_SHIFT,
 );
@@ -914,6 +816,10 @@ const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE2_CLAMP_MIN: i32 = -128;
 const DENSE2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE2_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE2_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE2_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE2_ROW_LEN == DENSE2_IN_FEATURES);
 const _: () = assert!(
     DENSE2_READ_AT + DENSE2_IN_FEATURES <= ARENA_BYTES && DENSE2_WRITE_AT +
@@ -932,26 +838,8 @@ fn dense2(arena: &mut [u8; ARENA_BYTES]) {
         DENSE2_WRITE_AT,
         DENSE2_OUT_CHANNELS,
     );
-    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE2_BLOCKS];
     let input_offset = VALUE_OFFSET
-        * kernels::dot_blocks(window, DENSE2_WEIGHT, &mut sums);
-    for (((y, sum), bias), split) in outputs
-        .iter_mut()
-        .zip(sums.as_flattened())
-        .zip(DENSE2_BIAS.iter())
-        .zip(DENSE2_SPLIT_MULTIPLIER.iter())
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE2_OUTPUT_ZERO_POINT,
-                DENSE2_CLAMP_MIN,
-                DENSE2_CLAMP_MAX,
-            ),
-        );
-    }
+        * kernels::dot_blocks_relu(window, DENSE2_WEIGHT, &DENSE2_CHANNELS, outputs);
     let mut last_sums = [0i32; DENSE2_LAST_LANES];
     kernels::dot_block(
         window,
@@ -960,23 +848,12 @@ fn dense2(arena: &mut [u8; ARENA_BYTES]) {
             .unwrap_or(&[]),
         &mut last_sums,
     );
-    for (((y, sum), bias), split) in outputs
+    let last = outputs
         .iter_mut()
-        .skip(DENSE2_BLOCKS * CHANNEL_BLOCK)
-        .zip(&last_sums)
-        .zip(DENSE2_BIAS.iter().skip(DENSE2_BLOCKS * CHANNEL_BLOCK))
-        .zip(DENSE2_SPLIT_MULTIPLIER.iter().skip(DENSE2_BLOCKS * CHANNEL_BLOCK))
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE2_OUTPUT_ZERO_POINT,
-                DENSE2_CLAMP_MIN,
-                DENSE2_CLAMP_MAX,
-            ),
-        );
+        .zip(DENSE2_CHANNELS.iter())
+        .skip(DENSE2_BLOCKS * CHANNEL_BLOCK);
+    for ((y, channel), sum) in last.zip(&last_sums) {
+        *y = channel.output(sum - input_offset);
     }
 }
 const DENSE3_IN_FEATURES: usize = 50;
@@ -997,7 +874,7 @@ static DENSE3_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
     -483, 16, 323, -259, 159, -60, -106, 142, -62, 160,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
@@ -1008,9 +885,10 @@ const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
 const DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE3_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE3_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static DENSE3_CHANNELS: [kernels::ReluChannel; DENSE3_OUT_CHANNELS] = kernels::relu_channels(
+    &DENSE3_BIAS,
     &DENSE3_MULTIPLIER,
     &DENSE3_SHIFT,
 );
@@ -1018,6 +896,10 @@ const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE3_CLAMP_MIN: i32 = -128;
 const DENSE3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE3_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE3_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE3_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE3_ROW_LEN == DENSE3_IN_FEATURES);
 const _: () = assert!(
     DENSE3_READ_AT + DENSE3_IN_FEATURES <= ARENA_BYTES && DENSE3_WRITE_AT +
@@ -1036,26 +918,8 @@ fn dense3(arena: &mut [u8; ARENA_BYTES]) {
         DENSE3_WRITE_AT,
         DENSE3_OUT_CHANNELS,
     );
-    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE3_BLOCKS];
     let input_offset = VALUE_OFFSET
-        * kernels::dot_blocks(window, DENSE3_WEIGHT, &mut sums);
-    for (((y, sum), bias), split) in outputs
-        .iter_mut()
-        .zip(sums.as_flattened())
-        .zip(DENSE3_BIAS.iter())
-        .zip(DENSE3_SPLIT_MULTIPLIER.iter())
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE3_OUTPUT_ZERO_POINT,
-                DENSE3_CLAMP_MIN,
-                DENSE3_CLAMP_MAX,
-            ),
-        );
-    }
+        * kernels::dot_blocks_relu(window, DENSE3_WEIGHT, &DENSE3_CHANNELS, outputs);
     let mut last_sums = [0i32; DENSE3_LAST_LANES];
     kernels::dot_block(
         window,
@@ -1064,23 +928,12 @@ fn dense3(arena: &mut [u8; ARENA_BYTES]) {
             .unwrap_or(&[]),
         &mut last_sums,
     );
-    for (((y, sum), bias), split) in outputs
+    let last = outputs
         .iter_mut()
-        .skip(DENSE3_BLOCKS * CHANNEL_BLOCK)
-        .zip(&last_sums)
-        .zip(DENSE3_BIAS.iter().skip(DENSE3_BLOCKS * CHANNEL_BLOCK))
-        .zip(DENSE3_SPLIT_MULTIPLIER.iter().skip(DENSE3_BLOCKS * CHANNEL_BLOCK))
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE3_OUTPUT_ZERO_POINT,
-                DENSE3_CLAMP_MIN,
-                DENSE3_CLAMP_MAX,
-            ),
-        );
+        .zip(DENSE3_CHANNELS.iter())
+        .skip(DENSE3_BLOCKS * CHANNEL_BLOCK);
+    for ((y, channel), sum) in last.zip(&last_sums) {
+        *y = channel.output(sum - input_offset);
     }
 }
 const DENSE4_IN_FEATURES: usize = 10;
@@ -1156,6 +1009,9 @@ use tinylidar_runtime::kernels;
 /// Output channels per block of `kernels::dot_block` (how the weights were packed).
 const CHANNEL_BLOCK: usize = 8;
 const _: () = assert!(CHANNEL_BLOCK == kernels::M0_CHANNEL_BLOCK);
+/// The accumulator up to which the compiler checked that each split channel saturates; the
+/// runtime's `kernels::ReluChannel` must split at the same.
+const _: () = assert!(kernels::SPLIT_ACC_MAX == 2097151);
 /// Stored activations and weights are `v + VALUE_OFFSET`, as a `u8`.
 const VALUE_OFFSET: i32 = 128;
 /// `v + 128` as a `u8` is `v`'s bits with the sign bit flipped.

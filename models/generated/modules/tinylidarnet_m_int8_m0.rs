@@ -19,7 +19,8 @@
 //! Kernels: Cortex-M0 shape. Activations and weights are stored offset-binary (`u = x + 128` as a `u8`),
 //! output channels go in blocks of 8 whose dot products `tinylidar_runtime::kernels::dot_block` computes
 //! (assembly on ARMv6-M), and `sum(x w) = sum(u v) - 128 sum(u) - 128 sum(w)`, the last term folded into
-//! the biases. The bits are those of the portable module.
+//! the biases. Layers ending in the fused ReLU requantize inside the same kernel call
+//! (`kernels::dot_blocks_relu`, each channel a `kernels::ReluChannel`). The bits are those of the portable module.
 //!
 //! Layers:
 //!
@@ -240,6 +241,7 @@ const CONV1_OUT_CHANNELS: usize = 24;
 const CONV1_ROW_LEN: usize = 10;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const CONV1_BLOCKS: usize = CONV1_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(CONV1_BLOCKS * CHANNEL_BLOCK == CONV1_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV1_WEIGHT_AT: usize = 0;
@@ -249,7 +251,7 @@ static CONV1_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
+const CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
     792, 55, 93, 108, 38, -13, 43, -49, -163, 64, 30, 124, -152, -60, -77, -192, -82, -554, -69, 27,
     906, 189, 8, 323,
 ];
@@ -263,9 +265,10 @@ const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
 const CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV1_SPLIT_MULTIPLIER: [SplitMultiplier; CONV1_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV1_CHANNELS: [kernels::ReluChannel; CONV1_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV1_BIAS,
     &CONV1_MULTIPLIER,
     &CONV1_SHIFT,
 );
@@ -273,6 +276,10 @@ const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV1_CLAMP_MIN: i32 = -128;
 const CONV1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV1_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV1_CLAMP_MIN == i8::MIN as i32 &&
+    CONV1_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV1_ROW_LEN == CONV1_KERNEL * CONV1_IN_CHANNELS);
 const _: () = assert!(
     (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
@@ -298,26 +305,7 @@ fn conv1(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV1_OUT_CHANNELS).enumerate() {
         let start = position * CONV1_STRIDE * CONV1_IN_CHANNELS;
         let window = &input[start..start + CONV1_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV1_BLOCKS];
-        let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV1_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV1_BIAS.iter())
-            .zip(CONV1_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV1_OUTPUT_ZERO_POINT,
-                    CONV1_CLAMP_MIN,
-                    CONV1_CLAMP_MAX,
-                ),
-            );
-        }
+        kernels::dot_blocks_relu(window, CONV1_WEIGHT, &CONV1_CHANNELS, outputs);
     }
 }
 const CONV2_IN_LEN: usize = 133;
@@ -343,7 +331,7 @@ static CONV2_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
+const CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
     -5, 930, 10, 103, 417, -3, 132, 106, 3, -130, -322, 240, 129, -103, 31, 754, 830, 148, 289, 82,
     114, -178, -5, 310, -147, 193, 144, -306, 601, -420, 77, -8, -109, -344, 267, -143,
 ];
@@ -360,9 +348,10 @@ const CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV2_SPLIT_MULTIPLIER: [SplitMultiplier; CONV2_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV2_CHANNELS: [kernels::ReluChannel; CONV2_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV2_BIAS,
     &CONV2_MULTIPLIER,
     &CONV2_SHIFT,
 );
@@ -370,6 +359,10 @@ const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
 const CONV2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV2_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV2_CLAMP_MIN == i8::MIN as i32 &&
+    CONV2_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV2_ROW_LEN == CONV2_KERNEL * CONV2_IN_CHANNELS);
 const _: () = assert!(
     (CONV2_OUT_LEN - 1) * CONV2_STRIDE + (CONV2_KERNEL - 1) * CONV2_DILATION <
@@ -387,26 +380,8 @@ fn conv2(arena: &mut [u8; ARENA_BYTES]) {
         let mut row = [0u8; CONV2_OUT_CHANNELS];
         let outputs = &mut row[..];
         let window = &arena[start..start + CONV2_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV2_BLOCKS];
         let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV2_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV2_BIAS.iter())
-            .zip(CONV2_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV2_OUTPUT_ZERO_POINT,
-                    CONV2_CLAMP_MIN,
-                    CONV2_CLAMP_MAX,
-                ),
-            );
-        }
+            * kernels::dot_blocks_relu(window, CONV2_WEIGHT, &CONV2_CHANNELS, outputs);
         let mut last_sums = [0i32; CONV2_LAST_LANES];
         kernels::dot_block(
             window,
@@ -415,23 +390,12 @@ fn conv2(arena: &mut [u8; ARENA_BYTES]) {
                 .unwrap_or(&[]),
             &mut last_sums,
         );
-        for (((y, sum), bias), split) in outputs
+        let last = outputs
             .iter_mut()
-            .skip(CONV2_BLOCKS * CHANNEL_BLOCK)
-            .zip(&last_sums)
-            .zip(CONV2_BIAS.iter().skip(CONV2_BLOCKS * CHANNEL_BLOCK))
-            .zip(CONV2_SPLIT_MULTIPLIER.iter().skip(CONV2_BLOCKS * CHANNEL_BLOCK))
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV2_OUTPUT_ZERO_POINT,
-                    CONV2_CLAMP_MIN,
-                    CONV2_CLAMP_MAX,
-                ),
-            );
+            .zip(CONV2_CHANNELS.iter())
+            .skip(CONV2_BLOCKS * CHANNEL_BLOCK);
+        for ((y, channel), sum) in last.zip(&last_sums) {
+            *y = channel.output(sum - input_offset);
         }
         let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
         arena[at..at + CONV2_OUT_CHANNELS].copy_from_slice(&row);
@@ -449,6 +413,7 @@ const CONV3_OUT_CHANNELS: usize = 48;
 const CONV3_ROW_LEN: usize = 144;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const CONV3_BLOCKS: usize = CONV3_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(CONV3_BLOCKS * CHANNEL_BLOCK == CONV3_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV3_WEIGHT_AT: usize = 7152;
@@ -458,7 +423,7 @@ static CONV3_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
+const CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
     -231, 22, -142, 645, -102, -116, 91, 242, 90, -156, -4, 195, 367, -206, 76, 17, -91, 453, 99,
     -90, -20, 602, -122, 89, -91, 40, -11, 335, -122, -15, 17, 304, -30, 7, 63, -179, 96, -186,
     -225, 190, -108, 99, -116, -52, 30, 683, 616, 96,
@@ -477,9 +442,10 @@ const CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV3_SPLIT_MULTIPLIER: [SplitMultiplier; CONV3_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV3_CHANNELS: [kernels::ReluChannel; CONV3_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV3_BIAS,
     &CONV3_MULTIPLIER,
     &CONV3_SHIFT,
 );
@@ -487,6 +453,10 @@ const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV3_CLAMP_MIN: i32 = -128;
 const CONV3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV3_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV3_CLAMP_MIN == i8::MIN as i32 &&
+    CONV3_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV3_ROW_LEN == CONV3_KERNEL * CONV3_IN_CHANNELS);
 const _: () = assert!(
     (CONV3_OUT_LEN - 1) * CONV3_STRIDE + (CONV3_KERNEL - 1) * CONV3_DILATION <
@@ -512,26 +482,7 @@ fn conv3(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV3_OUT_CHANNELS).enumerate() {
         let start = position * CONV3_STRIDE * CONV3_IN_CHANNELS;
         let window = &input[start..start + CONV3_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV3_BLOCKS];
-        let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV3_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV3_BIAS.iter())
-            .zip(CONV3_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV3_OUTPUT_ZERO_POINT,
-                    CONV3_CLAMP_MIN,
-                    CONV3_CLAMP_MAX,
-                ),
-            );
-        }
+        kernels::dot_blocks_relu(window, CONV3_WEIGHT, &CONV3_CHANNELS, outputs);
     }
 }
 const CONV4_IN_LEN: usize = 15;
@@ -546,6 +497,7 @@ const CONV4_OUT_CHANNELS: usize = 64;
 const CONV4_ROW_LEN: usize = 144;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const CONV4_BLOCKS: usize = CONV4_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(CONV4_BLOCKS * CHANNEL_BLOCK == CONV4_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV4_WEIGHT_AT: usize = 14064;
@@ -555,7 +507,7 @@ static CONV4_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
+const CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
     -21, -13, 218, -213, -312, 189, -206, -293, 119, -23, 67, -174, 132, -3, 122, -107, 51, 342,
     -86, 181, -94, 18, 279, 273, -287, 335, -166, 136, 227, -137, 410, -88, -99, -87, 813, -42,
     -168, -29, 63, -136, 81, 87, -36, -94, 0, 355, 33, 61, 139, -6, 242, -105, 52, 61, 141, -3,
@@ -579,9 +531,10 @@ const CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV4_SPLIT_MULTIPLIER: [SplitMultiplier; CONV4_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV4_CHANNELS: [kernels::ReluChannel; CONV4_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV4_BIAS,
     &CONV4_MULTIPLIER,
     &CONV4_SHIFT,
 );
@@ -589,6 +542,10 @@ const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV4_CLAMP_MIN: i32 = -128;
 const CONV4_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV4_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV4_CLAMP_MIN == i8::MIN as i32 &&
+    CONV4_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV4_ROW_LEN == CONV4_KERNEL * CONV4_IN_CHANNELS);
 const _: () = assert!(
     (CONV4_OUT_LEN - 1) * CONV4_STRIDE + (CONV4_KERNEL - 1) * CONV4_DILATION <
@@ -614,26 +571,7 @@ fn conv4(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV4_OUT_CHANNELS).enumerate() {
         let start = position * CONV4_STRIDE * CONV4_IN_CHANNELS;
         let window = &input[start..start + CONV4_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV4_BLOCKS];
-        let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV4_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV4_BIAS.iter())
-            .zip(CONV4_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV4_OUTPUT_ZERO_POINT,
-                    CONV4_CLAMP_MIN,
-                    CONV4_CLAMP_MAX,
-                ),
-            );
-        }
+        kernels::dot_blocks_relu(window, CONV4_WEIGHT, &CONV4_CHANNELS, outputs);
     }
 }
 const CONV5_IN_LEN: usize = 13;
@@ -648,6 +586,7 @@ const CONV5_OUT_CHANNELS: usize = 64;
 const CONV5_ROW_LEN: usize = 192;
 /// Whole blocks of [`CHANNEL_BLOCK`] output channels.
 const CONV5_BLOCKS: usize = CONV5_OUT_CHANNELS / CHANNEL_BLOCK;
+const _: () = assert!(CONV5_BLOCKS * CHANNEL_BLOCK == CONV5_OUT_CHANNELS);
 /// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
 /// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
 const CONV5_WEIGHT_AT: usize = 23280;
@@ -657,7 +596,7 @@ static CONV5_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
+const CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
     125, 138, 386, -21, 1231, 109, 99, 427, 219, 613, 179, 0, 118, 45, 267, -163, 141, 506, -535,
     312, 101, 88, 109, 205, -451, -287, -144, -580, -122, -176, 108, 787, 180, -46, 299, 147, -222,
     -626, -213, -183, -79, -171, -186, 899, 114, -263, 457, 337, -639, 257, 913, 1767, 1005, -14,
@@ -681,9 +620,10 @@ const CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV5_SPLIT_MULTIPLIER: [SplitMultiplier; CONV5_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static CONV5_CHANNELS: [kernels::ReluChannel; CONV5_OUT_CHANNELS] = kernels::relu_channels(
+    &CONV5_BIAS,
     &CONV5_MULTIPLIER,
     &CONV5_SHIFT,
 );
@@ -691,6 +631,10 @@ const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV5_CLAMP_MIN: i32 = -128;
 const CONV5_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV5_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV5_CLAMP_MIN == i8::MIN as i32 &&
+    CONV5_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(CONV5_ROW_LEN == CONV5_KERNEL * CONV5_IN_CHANNELS);
 const _: () = assert!(
     (CONV5_OUT_LEN - 1) * CONV5_STRIDE + (CONV5_KERNEL - 1) * CONV5_DILATION <
@@ -716,26 +660,7 @@ fn conv5(arena: &mut [u8; ARENA_BYTES]) {
     for (position, outputs) in output.chunks_exact_mut(CONV5_OUT_CHANNELS).enumerate() {
         let start = position * CONV5_STRIDE * CONV5_IN_CHANNELS;
         let window = &input[start..start + CONV5_ROW_LEN];
-        let mut sums = [[0i32; CHANNEL_BLOCK]; CONV5_BLOCKS];
-        let input_offset = VALUE_OFFSET
-            * kernels::dot_blocks(window, CONV5_WEIGHT, &mut sums);
-        for (((y, sum), bias), split) in outputs
-            .iter_mut()
-            .zip(sums.as_flattened())
-            .zip(CONV5_BIAS.iter())
-            .zip(CONV5_SPLIT_MULTIPLIER.iter())
-        {
-            let acc = bias + sum - input_offset;
-            *y = to_offset_binary(
-                requantize_split(
-                    acc,
-                    split,
-                    CONV5_OUTPUT_ZERO_POINT,
-                    CONV5_CLAMP_MIN,
-                    CONV5_CLAMP_MAX,
-                ),
-            );
-        }
+        kernels::dot_blocks_relu(window, CONV5_WEIGHT, &CONV5_CHANNELS, outputs);
     }
 }
 const DENSE1_IN_FEATURES: usize = 704;
@@ -756,7 +681,7 @@ static DENSE1_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
+const DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
     -1193, -250, -267, 36, 34, -1305, -400, 718, 1052, -1221, 15, 421, 527, -416, -887, -492, 240,
     -675, 656, -201, -243, -316, -384, -1109, 917, -511, 1266, -61, 527, 150, -122, -702, 116, -430,
     -320, -898, 828, 207, 351, 29, 416, -817, -829, 432, 162, -421, -678, 369, 1433, -76, 665, -87,
@@ -789,9 +714,10 @@ const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static DENSE1_CHANNELS: [kernels::ReluChannel; DENSE1_OUT_CHANNELS] = kernels::relu_channels(
+    &DENSE1_BIAS,
     &DENSE1_MULTIPLIER,
     &DENSE1_SHIFT,
 );
@@ -799,6 +725,10 @@ const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
 const DENSE1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE1_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE1_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE1_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE1_ROW_LEN == DENSE1_IN_FEATURES);
 const _: () = assert!(
     DENSE1_READ_AT + DENSE1_IN_FEATURES <= ARENA_BYTES && DENSE1_WRITE_AT +
@@ -817,26 +747,8 @@ fn dense1(arena: &mut [u8; ARENA_BYTES]) {
         DENSE1_WRITE_AT,
         DENSE1_OUT_CHANNELS,
     );
-    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE1_BLOCKS];
     let input_offset = VALUE_OFFSET
-        * kernels::dot_blocks(window, DENSE1_WEIGHT, &mut sums);
-    for (((y, sum), bias), split) in outputs
-        .iter_mut()
-        .zip(sums.as_flattened())
-        .zip(DENSE1_BIAS.iter())
-        .zip(DENSE1_SPLIT_MULTIPLIER.iter())
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE1_OUTPUT_ZERO_POINT,
-                DENSE1_CLAMP_MIN,
-                DENSE1_CLAMP_MAX,
-            ),
-        );
-    }
+        * kernels::dot_blocks_relu(window, DENSE1_WEIGHT, &DENSE1_CHANNELS, outputs);
     let mut last_sums = [0i32; DENSE1_LAST_LANES];
     kernels::dot_block(
         window,
@@ -845,23 +757,12 @@ fn dense1(arena: &mut [u8; ARENA_BYTES]) {
             .unwrap_or(&[]),
         &mut last_sums,
     );
-    for (((y, sum), bias), split) in outputs
+    let last = outputs
         .iter_mut()
-        .skip(DENSE1_BLOCKS * CHANNEL_BLOCK)
-        .zip(&last_sums)
-        .zip(DENSE1_BIAS.iter().skip(DENSE1_BLOCKS * CHANNEL_BLOCK))
-        .zip(DENSE1_SPLIT_MULTIPLIER.iter().skip(DENSE1_BLOCKS * CHANNEL_BLOCK))
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE1_OUTPUT_ZERO_POINT,
-                DENSE1_CLAMP_MIN,
-                DENSE1_CLAMP_MAX,
-            ),
-        );
+        .zip(DENSE1_CHANNELS.iter())
+        .skip(DENSE1_BLOCKS * CHANNEL_BLOCK);
+    for ((y, channel), sum) in last.zip(&last_sums) {
+        *y = channel.output(sum - input_offset);
     }
 }
 const DENSE2_IN_FEATURES: usize = 100;
@@ -882,7 +783,7 @@ static DENSE2_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
+const DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
     -357, -232, 415, 359, -354, 57, -143, 1017, 411, -394, 175, -157, 287, 178, 5, 229, 335, -241,
     127, -39, -308, -106, -173, -264, 483, 113, -302, -172, -38, 7, 134, -292, 469, -69, 307, -1042,
     -99, 265, 111, -254, 1588, 115, 134, 758, 580, 0, -174, 144, 1063, 459,
@@ -903,9 +804,10 @@ const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -9, -9, -8, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -9, -8,
     -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE2_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE2_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static DENSE2_CHANNELS: [kernels::ReluChannel; DENSE2_OUT_CHANNELS] = kernels::relu_channels(
+    &DENSE2_BIAS,
     &DENSE2_MULTIPLIER,
     &DENSE2_SHIFT,
 );
@@ -913,6 +815,10 @@ const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE2_CLAMP_MIN: i32 = -128;
 const DENSE2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE2_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE2_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE2_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE2_ROW_LEN == DENSE2_IN_FEATURES);
 const _: () = assert!(
     DENSE2_READ_AT + DENSE2_IN_FEATURES <= ARENA_BYTES && DENSE2_WRITE_AT +
@@ -931,26 +837,8 @@ fn dense2(arena: &mut [u8; ARENA_BYTES]) {
         DENSE2_WRITE_AT,
         DENSE2_OUT_CHANNELS,
     );
-    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE2_BLOCKS];
     let input_offset = VALUE_OFFSET
-        * kernels::dot_blocks(window, DENSE2_WEIGHT, &mut sums);
-    for (((y, sum), bias), split) in outputs
-        .iter_mut()
-        .zip(sums.as_flattened())
-        .zip(DENSE2_BIAS.iter())
-        .zip(DENSE2_SPLIT_MULTIPLIER.iter())
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE2_OUTPUT_ZERO_POINT,
-                DENSE2_CLAMP_MIN,
-                DENSE2_CLAMP_MAX,
-            ),
-        );
-    }
+        * kernels::dot_blocks_relu(window, DENSE2_WEIGHT, &DENSE2_CHANNELS, outputs);
     let mut last_sums = [0i32; DENSE2_LAST_LANES];
     kernels::dot_block(
         window,
@@ -959,23 +847,12 @@ fn dense2(arena: &mut [u8; ARENA_BYTES]) {
             .unwrap_or(&[]),
         &mut last_sums,
     );
-    for (((y, sum), bias), split) in outputs
+    let last = outputs
         .iter_mut()
-        .skip(DENSE2_BLOCKS * CHANNEL_BLOCK)
-        .zip(&last_sums)
-        .zip(DENSE2_BIAS.iter().skip(DENSE2_BLOCKS * CHANNEL_BLOCK))
-        .zip(DENSE2_SPLIT_MULTIPLIER.iter().skip(DENSE2_BLOCKS * CHANNEL_BLOCK))
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE2_OUTPUT_ZERO_POINT,
-                DENSE2_CLAMP_MIN,
-                DENSE2_CLAMP_MAX,
-            ),
-        );
+        .zip(DENSE2_CHANNELS.iter())
+        .skip(DENSE2_BLOCKS * CHANNEL_BLOCK);
+    for ((y, channel), sum) in last.zip(&last_sums) {
+        *y = channel.output(sum - input_offset);
     }
 }
 const DENSE3_IN_FEATURES: usize = 50;
@@ -996,7 +873,7 @@ static DENSE3_WEIGHT: &[u8] = weights(
 );
 /// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
 /// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
-static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
+const DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
     -74, 173, -52, -99, 386, -106, 260, 388, -253, 170,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
@@ -1007,9 +884,10 @@ const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
 const DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE3_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE3_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per channel as the row kernel reads them (in 32-bit pieces:
+/// every channel saturates int8 at `kernels::SPLIT_ACC_MAX`, which the compiler checked).
+static DENSE3_CHANNELS: [kernels::ReluChannel; DENSE3_OUT_CHANNELS] = kernels::relu_channels(
+    &DENSE3_BIAS,
     &DENSE3_MULTIPLIER,
     &DENSE3_SHIFT,
 );
@@ -1017,6 +895,10 @@ const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE3_CLAMP_MIN: i32 = -128;
 const DENSE3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE3_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE3_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE3_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE3_ROW_LEN == DENSE3_IN_FEATURES);
 const _: () = assert!(
     DENSE3_READ_AT + DENSE3_IN_FEATURES <= ARENA_BYTES && DENSE3_WRITE_AT +
@@ -1035,26 +917,8 @@ fn dense3(arena: &mut [u8; ARENA_BYTES]) {
         DENSE3_WRITE_AT,
         DENSE3_OUT_CHANNELS,
     );
-    let mut sums = [[0i32; CHANNEL_BLOCK]; DENSE3_BLOCKS];
     let input_offset = VALUE_OFFSET
-        * kernels::dot_blocks(window, DENSE3_WEIGHT, &mut sums);
-    for (((y, sum), bias), split) in outputs
-        .iter_mut()
-        .zip(sums.as_flattened())
-        .zip(DENSE3_BIAS.iter())
-        .zip(DENSE3_SPLIT_MULTIPLIER.iter())
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE3_OUTPUT_ZERO_POINT,
-                DENSE3_CLAMP_MIN,
-                DENSE3_CLAMP_MAX,
-            ),
-        );
-    }
+        * kernels::dot_blocks_relu(window, DENSE3_WEIGHT, &DENSE3_CHANNELS, outputs);
     let mut last_sums = [0i32; DENSE3_LAST_LANES];
     kernels::dot_block(
         window,
@@ -1063,23 +927,12 @@ fn dense3(arena: &mut [u8; ARENA_BYTES]) {
             .unwrap_or(&[]),
         &mut last_sums,
     );
-    for (((y, sum), bias), split) in outputs
+    let last = outputs
         .iter_mut()
-        .skip(DENSE3_BLOCKS * CHANNEL_BLOCK)
-        .zip(&last_sums)
-        .zip(DENSE3_BIAS.iter().skip(DENSE3_BLOCKS * CHANNEL_BLOCK))
-        .zip(DENSE3_SPLIT_MULTIPLIER.iter().skip(DENSE3_BLOCKS * CHANNEL_BLOCK))
-    {
-        let acc = bias + sum - input_offset;
-        *y = to_offset_binary(
-            requantize_split(
-                acc,
-                split,
-                DENSE3_OUTPUT_ZERO_POINT,
-                DENSE3_CLAMP_MIN,
-                DENSE3_CLAMP_MAX,
-            ),
-        );
+        .zip(DENSE3_CHANNELS.iter())
+        .skip(DENSE3_BLOCKS * CHANNEL_BLOCK);
+    for ((y, channel), sum) in last.zip(&last_sums) {
+        *y = channel.output(sum - input_offset);
     }
 }
 const DENSE4_IN_FEATURES: usize = 10;
@@ -1155,6 +1008,9 @@ use tinylidar_runtime::kernels;
 /// Output channels per block of `kernels::dot_block` (how the weights were packed).
 const CHANNEL_BLOCK: usize = 8;
 const _: () = assert!(CHANNEL_BLOCK == kernels::M0_CHANNEL_BLOCK);
+/// The accumulator up to which the compiler checked that each split channel saturates; the
+/// runtime's `kernels::ReluChannel` must split at the same.
+const _: () = assert!(kernels::SPLIT_ACC_MAX == 2097151);
 /// Stored activations and weights are `v + VALUE_OFFSET`, as a `u8`.
 const VALUE_OFFSET: i32 = 128;
 /// `v + 128` as a `u8` is `v`'s bits with the sign bit flipped.

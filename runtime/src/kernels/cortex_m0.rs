@@ -1,25 +1,32 @@
 //! The Thumb-1 (ARMv6-M) loops of [`super::dot_block`] for 8 and 4 lanes and of
-//! [`super::dot_blocks`] (a row of 8-lane blocks).
+//! [`super::dot_blocks`] and [`super::dot_blocks_relu`] (a row of 8-lane blocks, its sums stored
+//! or requantized).
 //!
 //! Why assembly: ARMv6-M has 8 low registers, MULS only on low registers, no multiply-accumulate
 //! and LDRB's immediate form only up to offset 31. rustc keeps at most five or six running sums in
 //! registers and spills the rest, about 5 instructions per MAC; this loop keeps eight and issues
 //! `LDRB w; MULS; ADD` per MAC plus one LDRB per input (3.2 instructions per MAC for 8 lanes).
 //!
-//! Register use of both loops (AAPCS: r4-r11 saved and restored):
-//! - r0: input pointer, r1: weight pointer, r12: the input pointer's end;
+//! Register use of the tap loops (AAPCS: r4-r11 saved and restored):
+//! - r0: input pointer, r1: weight pointer, r12 and lr: ends of the input steps;
 //! - r4: the current input byte, r5: the weight byte and then the product;
-//! - r2, r3, r6, r7 (and r8-r11 for 8 lanes): the running sums, loaded from and stored back to
-//!   `sums`, whose pointer waits on the stack.
+//! - r2, r3, r6, r7 (and r8-r11 for 8 lanes): the running sums.
 //!
-//! Each step takes [`M0_TAPS_PER_STEP`] inputs. Weights of one step for 8 lanes span 64 bytes, past
-//! LDRB's immediate reach, so the weight pointer advances by 32 halfway through. The loop body is
-//! longer than a conditional branch reaches, so the exit test is `beq` forward plus `b` back.
+//! A step takes 16 inputs (8 in a row's first block, which also adds each input to the window sum
+//! in lr). Weights of 4 inputs for 8 lanes fill LDRB's immediate reach of 32 bytes, so the weight
+//! pointer advances by 32 every 4 inputs. The loop body is longer than a conditional branch
+//! reaches, so the exit test is `beq` forward plus `b` back.
 //!
-//! [`steps`] is the only caller; `super::dot_block_portable` is the twin the tests compare with.
+//! At the end of a block the row routine either stores the 8 sums or, given a table of
+//! `ReluChannel`s, spills them to its frame and requantizes them one lane after another
+//! (TL_RELU_LANE: two LDMs load the channel, three MULS and the carries make gemmlowp's product,
+//! the ReLU and the saturation are one compare each), storing 8 output bytes.
+//!
+//! [`sums`], [`blocks8`] and [`blocks8_relu`] are the only callers; `super::dot_block_portable`,
+//! `super::dot_blocks_portable` and `super::dot_blocks_relu_portable` are the twins the QEMU tests
+//! compare with.
 
-
-// The loops below are the only code here; `steps` states what they read and write.
+// The loops below are the only code here; the callers state what they read and write.
 #[allow(unsafe_code)]
 mod assembly {
 core::arch::global_asm!(
@@ -283,11 +290,99 @@ tinylidar_m0_dot4:
         str r4, [sp, #8]
     .endm
 
-    @ fn tinylidar_m0_dot8_blocks(x: *const u8, w: *const u8, taps: u32, sums: *mut [[i32; 8]; blocks],
-    @     blocks: u32) -> u32: `blocks` consecutive 8-lane blocks of weights over the same inputs, and
-    @     the sum of the inputs (taken during block 0). blocks >= 1.
-    @ Frame: [sp] x, [sp, #4] taps, [sp, #8] the next block's sums, [sp, #12] blocks left,
-    @ [sp, #16] the input sum; above it r8-r11, then r4-r7 and lr, then the fifth argument.
+    @ One lane of TL_RELU8: the sum spilled at [sp, #(24 + 4 * \k)], the channel at r1 (advanced by
+    @ its 24 bytes), 128 sum(x) in r0, SPLIT_ACC_MAX in r12; the byte goes to r2 + \k.
+    .macro TL_RELU_LANE k
+        ldr r4, [sp, #(24 + 4 * \k)]
+        ldm r1!, {{r3, r5, r6, r7}}
+        adds r4, r4, r3
+        subs r4, r4, r0
+        ble 1f
+        cmp r4, r12
+        bhi 2f
+        muls r5, r4, r5
+        muls r6, r4, r6
+        muls r7, r4, r7
+        lsrs r5, r5, #11
+        adds r6, r6, r5
+        lsrs r6, r6, #11
+        adds r7, r7, r6
+        ldm r1!, {{r3, r4}}
+        adds r7, r7, r3
+        lsrs r7, r7, r4
+        cmp r7, #255
+        bls 3f
+        movs r7, #255
+        b 3f
+    1:
+        movs r7, #0
+        adds r1, #8
+        b 3f
+    2:
+        movs r7, #255
+        adds r1, #8
+    3:
+        strb r7, [r2, #\k]
+    .endm
+
+    @ Requantizes the 8 sums into 8 output bytes at [sp, #8] (then advanced by 8) with the channels
+    @ at [sp, #20] (advanced by 8 channels); keeps the weight pointer r1.
+    .macro TL_RELU8
+        str r2, [sp, #24]
+        str r3, [sp, #28]
+        str r6, [sp, #32]
+        str r7, [sp, #36]
+        mov r4, r8
+        str r4, [sp, #40]
+        mov r4, r9
+        str r4, [sp, #44]
+        mov r4, r10
+        str r4, [sp, #48]
+        mov r4, r11
+        str r4, [sp, #52]
+        mov r8, r1
+        movs r4, #1
+        lsls r4, r4, #21
+        subs r4, #1
+        mov r12, r4
+        ldr r1, [sp, #20]
+        ldr r2, [sp, #8]
+        ldr r0, [sp, #16]
+        lsls r0, r0, #7
+        TL_RELU_LANE 0
+        TL_RELU_LANE 1
+        TL_RELU_LANE 2
+        TL_RELU_LANE 3
+        TL_RELU_LANE 4
+        TL_RELU_LANE 5
+        TL_RELU_LANE 6
+        TL_RELU_LANE 7
+        str r1, [sp, #20]
+        adds r2, #8
+        str r2, [sp, #8]
+        mov r1, r8
+    .endm
+
+    @ The end of a block: its sums stored (no channels) or requantized.
+    .macro TL_BLOCK_DONE
+        ldr r4, [sp, #20]
+        cmp r4, #0
+        bne 61f
+        TL_STORE8
+        b 62f
+    61:
+        TL_RELU8
+    62:
+    .endm
+
+    @ fn tinylidar_m0_dot8_blocks(x: *const u8, w: *const u8, taps: u32, out: *mut u8,
+    @     blocks: u32, channels: *const ReluChannel) -> u32: `blocks` consecutive 8-lane blocks of
+    @     weights over the same inputs, and the sum of the inputs (taken during block 0), which it
+    @     returns. blocks >= 1. Without channels (null) `out` is `*mut [[i32; 8]; blocks]` and gets
+    @     the sums; with them it gets `8 * blocks` bytes, the sums requantized (TL_RELU8).
+    @ Frame: [sp] x, [sp, #4] taps, [sp, #8] the next block's output, [sp, #12] blocks left,
+    @ [sp, #16] the input sum, [sp, #20] the next block's channels, [sp, #24] the 8 sums spilled;
+    @ above it r8-r11, then r4-r7 and lr, then the fifth and sixth arguments.
     .section .text.tinylidar_m0_dot8_blocks, "ax", %progbits
     .global tinylidar_m0_dot8_blocks
     .type tinylidar_m0_dot8_blocks, %function
@@ -300,12 +395,14 @@ tinylidar_m0_dot8_blocks:
     mov r6, r10
     mov r7, r11
     push {{r4, r5, r6, r7}}
-    sub sp, #20
+    sub sp, #56
     str r0, [sp, #0]
     str r2, [sp, #4]
     str r3, [sp, #8]
-    ldr r4, [sp, #56]
+    ldr r4, [sp, #92]
     str r4, [sp, #12]
+    ldr r4, [sp, #96]
+    str r4, [sp, #20]
     @ Block 0, 8 inputs per step, summing the inputs in lr: r12 = the end of the whole steps.
     lsrs r4, r2, #3
     lsls r4, r4, #3
@@ -348,7 +445,7 @@ tinylidar_m0_dot8_blocks:
 26:
     mov r4, lr
     str r4, [sp, #16]
-    TL_STORE8
+    TL_BLOCK_DONE
     ldr r4, [sp, #12]
     subs r4, #1
     str r4, [sp, #12]
@@ -397,7 +494,7 @@ tinylidar_m0_dot8_blocks:
     cmp r0, r12
     bne 35b
 36:
-    TL_STORE8
+    TL_BLOCK_DONE
     ldr r4, [sp, #12]
     subs r4, #1
     str r4, [sp, #12]
@@ -405,17 +502,29 @@ tinylidar_m0_dot8_blocks:
     b 30b
 39:
     ldr r0, [sp, #16]
-    add sp, #20
+    add sp, #56
     TL_LEAVE
     .size tinylidar_m0_dot8_blocks, . - tinylidar_m0_dot8_blocks
 "#
 );
 }
 
+// The assembly's constants: TL_RELU_LANE shifts by 11 and TL_RELU8 builds 2^21 - 1, and LDM reads
+// a channel as six words in field order.
+const _: () = assert!(super::SPLIT_PIECE_BITS == 11 && super::SPLIT_ACC_MAX == (1 << 21) - 1);
+const _: () = assert!(core::mem::size_of::<super::ReluChannel>() == 24 && core::mem::align_of::<super::ReluChannel>() == 4);
+
 extern "C" {
     fn tinylidar_m0_dot8(x: *const u8, w: *const u8, taps: u32, sums: *mut [i32; 8]);
     fn tinylidar_m0_dot4(x: *const u8, w: *const u8, taps: u32, sums: *mut [i32; 4]);
-    fn tinylidar_m0_dot8_blocks(x: *const u8, w: *const u8, taps: u32, sums: *mut [i32; 8], blocks: u32) -> u32;
+    fn tinylidar_m0_dot8_blocks(
+        x: *const u8,
+        w: *const u8,
+        taps: u32,
+        out: *mut u8,
+        blocks: u32,
+        channels: *const super::ReluChannel,
+    ) -> u32;
 }
 
 /// Sets `sums` to the dot products of `x` with `w` (`LANES` weights per input, as many inputs as
@@ -451,6 +560,25 @@ pub fn blocks8<const BLOCKS: usize>(x: &[u8], w: &[u8], sums: &mut [[i32; 8]; BL
     // above, and writes exactly the 8 * BLOCKS i32 of `sums`; it restores every register AAPCS asks
     // it to keep.
     #[allow(unsafe_code)]
-    let sum = unsafe { tinylidar_m0_dot8_blocks(x.as_ptr(), w.as_ptr(), taps, sums.as_mut_ptr().cast(), blocks) };
+    let sum = unsafe { tinylidar_m0_dot8_blocks(x.as_ptr(), w.as_ptr(), taps, sums.as_mut_ptr().cast(), blocks, core::ptr::null()) };
+    Some(sum as i32)
+}
+
+/// Writes `out`'s whole 8-byte blocks as [`super::dot_blocks_relu`] does and returns `sum(x)`; None
+/// if there is no whole block, or `w` or `channels` are shorter than the blocks need (`out` then
+/// untouched).
+#[inline(always)]
+pub fn blocks8_relu(x: &[u8], w: &[u8], channels: &[super::ReluChannel], out: &mut [u8]) -> Option<i32> {
+    let taps = x.len();
+    let blocks = out.len() / 8;
+    if blocks == 0 || channels.len() / 8 < blocks || w.len() / 8 / blocks < taps {
+        return None;
+    }
+    let (Ok(taps), Ok(blocks)) = (u32::try_from(taps), u32::try_from(blocks)) else { return None };
+    // SAFETY: the loop reads x[..taps], w[..8 * taps * blocks] and channels[..8 * blocks] (each a
+    // `#[repr(C)]` ReluChannel, six words), all in bounds by the checks above, and writes exactly
+    // out[..8 * blocks]; it restores every register AAPCS asks it to keep.
+    #[allow(unsafe_code)]
+    let sum = unsafe { tinylidar_m0_dot8_blocks(x.as_ptr(), w.as_ptr(), taps, out.as_mut_ptr(), blocks, channels.as_ptr()) };
     Some(sum as i32)
 }
