@@ -27,7 +27,6 @@ use std::time::{Duration, Instant};
 use tinylidar_compile::hil::{self, HilOptions, HostReference, Link};
 use tinylidar_compile::{check, codegen, emit, plan, quantize, Quantization};
 use tinylidar_runtime::firmware::protocol::{fail_safe_code, DeviceMessage, HostMessage, Stats};
-use tinylidar_runtime::firmware::Model as _;
 use tinylidar_runtime::Command as DriveCommand;
 
 const RECORDING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/data/recorded_scans.mcap");

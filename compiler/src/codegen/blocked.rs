@@ -19,9 +19,8 @@ use proc_macro2::{Ident, TokenStream};
 use quote::quote;
 
 use super::helpers::{i32_vector, int_literal, usize_literal};
-use super::int8::{describe, emit_requantization, uses_split};
+use super::int8::{emit_conv_bounds, emit_conv_shape, emit_output_consts, emit_requantization, layer_doc, uses_split};
 use super::{const_ident, ident, CodegenError, WeightsFile};
-use crate::ir::Activation;
 use crate::plan::ArenaStep;
 use crate::quantize::fixed::SPLIT_ACC_MAX;
 use crate::quantize::{QKind, QLayer, Requantization};
@@ -258,9 +257,8 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
     let at = usize_literal(weights.push_bytes(&pack_weights(&layer.weight, channels, row)));
     let biases = i32_vector(&folded_biases(&layer.bias, &layer.weight, row));
     let (requant_consts, _) = emit_requantization(layer, name)?;
-    let zero_v = int_literal(layer.output.zero_point as i64);
-    let [min_v, max_v] = [layer.clamp.0, layer.clamp.1].map(|v| int_literal(v as i64));
-    let clamp_doc = if layer.activation == Activation::Relu { " Output clamp: the fused ReLU (the zero point) and int8's top." } else { " Output clamp: int8's range." };
+    let output_consts = emit_output_consts(layer, name);
+    let doc = layer_doc(layer, step, name);
     let blocks = const_ident(name, "BLOCKS");
     let blocks_const = (channels >= CHANNEL_BLOCK).then(|| {
         let whole = (fused_relu(layer) && channels % CHANNEL_BLOCK == 0).then(|| {
@@ -326,33 +324,14 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
         const #weight_at: usize = #at;
         static #weight: &[u8] = weights(#weight_at, #out_channels * #row_len);
         #biases_and_requant
-        const #zero_point: i32 = #zero_v;
-        #[doc = #clamp_doc]
-        const #clamp_min: i32 = #min_v;
-        const #clamp_max: i32 = #max_v;
+        #output_consts
         #fused_assert
     };
     Ok(match layer.kind {
-        QKind::Conv1d { in_len, in_channels, kernel, stride, dilation, .. } => {
+        QKind::Conv1d { dilation, .. } => {
             let [in_len_c, in_channels_c, out_len_c, kernel_c, stride_c, dilation_c] =
                 ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
-            let [in_len_v, in_channels_v, out_len_v, kernel_v, stride_v, dilation_v] =
-                [in_len, in_channels, layer.kind.out_len(), kernel, stride, dilation].map(usize_literal);
-            let doc = format!(
-                " {name}: {}, {} (ONNX node `{}`). Reads arena {}..{}, writes {}..{}{}.",
-                describe(layer),
-                layer.activation.name(),
-                layer.name,
-                step.reads.offset,
-                step.reads.end(),
-                step.writes.offset,
-                step.writes.end(),
-                if step.in_place {
-                    "; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels)"
-                } else {
-                    ""
-                }
-            );
+            let (shape, bounds) = (emit_conv_shape(layer, name), emit_conv_bounds(name));
             let window = |input: TokenStream, start: TokenStream| {
                 if dilation == 1 {
                     quote! { let window = &#input[#start..#start + #row_len]; }
@@ -405,34 +384,16 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
                 }
             };
             quote! {
-                const #in_len_c: usize = #in_len_v;
-                const #in_channels_c: usize = #in_channels_v;
-                const #out_len_c: usize = #out_len_v;
-                const #kernel_c: usize = #kernel_v;
-                const #stride_c: usize = #stride_v;
-                const #dilation_c: usize = #dilation_v;
+                #shape
                 #common
                 const _: () = assert!(#row_len == #kernel_c * #in_channels_c);
-                // Valid padding: the last window ends inside the input; both regions fit the arena.
-                const _: () = assert!((#out_len_c - 1) * #stride_c + (#kernel_c - 1) * #dilation_c < #in_len_c);
-                const _: () = assert!(#read_at + #in_len_c * #in_channels_c <= ARENA_BYTES);
-                const _: () = assert!(#write_at + #out_len_c * #out_channels <= ARENA_BYTES);
+                #bounds
                 #body
             }
         }
         QKind::Dense { in_features, .. } => {
             let in_features_c = const_ident(name, "IN_FEATURES");
             let in_v = usize_literal(in_features);
-            let doc = format!(
-                " {name}: {}, {} (ONNX node `{}`). Reads arena {}..{}, writes {}..{}.",
-                describe(layer),
-                layer.activation.name(),
-                layer.name,
-                step.reads.offset,
-                step.reads.end(),
-                step.writes.offset,
-                step.writes.end()
-            );
             quote! {
                 const #in_features_c: usize = #in_v;
                 #common

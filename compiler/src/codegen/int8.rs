@@ -60,6 +60,64 @@ pub(super) fn describe(layer: &QLayer) -> String {
     }
 }
 
+/// The doc line of a layer's function: what it computes, its ONNX node, its arena regions and,
+/// in place, why that is safe.
+pub(super) fn layer_doc(layer: &QLayer, step: &ArenaStep, name: &str) -> String {
+    format!(
+        " {name}: {}, {} (ONNX node `{}`). Reads arena {}..{}, writes {}..{}{}.",
+        describe(layer),
+        layer.activation.name(),
+        layer.name,
+        step.reads.offset,
+        step.reads.end(),
+        step.writes.offset,
+        step.writes.end(),
+        if step.in_place { "; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels)" } else { "" }
+    )
+}
+
+/// A layer's output zero point and clamp.
+pub(super) fn emit_output_consts(layer: &QLayer, name: &str) -> TokenStream {
+    let [zero_point, clamp_min, clamp_max] = ["OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX"].map(|what| const_ident(name, what));
+    let zero_v = int_literal(layer.output.zero_point as i64);
+    let [min_v, max_v] = [layer.clamp.0, layer.clamp.1].map(|v| int_literal(v as i64));
+    let clamp_doc = if layer.activation == Activation::Relu { " Output clamp: the fused ReLU (the zero point) and int8's top." } else { " Output clamp: int8's range." };
+    quote! {
+        const #zero_point: i32 = #zero_v;
+        #[doc = #clamp_doc]
+        const #clamp_min: i32 = #min_v;
+        const #clamp_max: i32 = #max_v;
+    }
+}
+
+/// A convolution's shape constants (`IN_LEN` .. `DILATION`).
+pub(super) fn emit_conv_shape(layer: &QLayer, name: &str) -> TokenStream {
+    let QKind::Conv1d { in_len, in_channels, kernel, stride, dilation, .. } = layer.kind else { return TokenStream::new() };
+    let [in_len_c, in_channels_c, out_len_c, kernel_c, stride_c, dilation_c] =
+        ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
+    let [in_len_v, in_channels_v, out_len_v, kernel_v, stride_v, dilation_v] = [in_len, in_channels, layer.kind.out_len(), kernel, stride, dilation].map(usize_literal);
+    quote! {
+        const #in_len_c: usize = #in_len_v;
+        const #in_channels_c: usize = #in_channels_v;
+        const #out_len_c: usize = #out_len_v;
+        const #kernel_c: usize = #kernel_v;
+        const #stride_c: usize = #stride_v;
+        const #dilation_c: usize = #dilation_v;
+    }
+}
+
+/// A convolution's compile-time bounds: valid padding and both regions inside the arena.
+pub(super) fn emit_conv_bounds(name: &str) -> TokenStream {
+    let [in_len, in_channels, out_len, kernel, stride, dilation, read_at, write_at, out_channels] =
+        ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION", "READ_AT", "WRITE_AT", "OUT_CHANNELS"].map(|what| const_ident(name, what));
+    quote! {
+        // Valid padding: the last window ends inside the input; both regions fit the arena.
+        const _: () = assert!((#out_len - 1) * #stride + (#kernel - 1) * #dilation < #in_len);
+        const _: () = assert!(#read_at + #in_len * #in_channels <= ARENA_BYTES);
+        const _: () = assert!(#write_at + #out_len * #out_channels <= ARENA_BYTES);
+    }
+}
+
 /// The header lines particular to an int8 module: the input quantization, the scales' origin and
 /// the scheme.
 pub(super) fn header_notes(plan: &ArenaPlan, kernels: Kernels) -> Vec<String> {
@@ -319,17 +377,15 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String], kernels: Kernels) -> To
 
 fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: &mut WeightsFile) -> Result<TokenStream, CodegenError> {
     let function = ident(name);
-    let [read_at, write_at, weight, weight_at, bias, zero_point, clamp_min, clamp_max, out_channels, row_len] =
-        ["READ_AT", "WRITE_AT", "WEIGHT", "WEIGHT_AT", "BIAS", "OUTPUT_ZERO_POINT", "CLAMP_MIN", "CLAMP_MAX", "OUT_CHANNELS", "ROW_LEN"]
-            .map(|what| const_ident(name, what));
+    let [read_at, write_at, weight, weight_at, bias, out_channels, row_len] =
+        ["READ_AT", "WRITE_AT", "WEIGHT", "WEIGHT_AT", "BIAS", "OUT_CHANNELS", "ROW_LEN"].map(|what| const_ident(name, what));
     let channels = layer.kind.out_channels();
     let [read_v, write_v, channels_v, row_v] = [step.reads.offset, step.writes.offset, channels, layer.kind.row_len()].map(usize_literal);
     let at = usize_literal(weights.push_i8(&layer.weight));
     let biases = i32_vector(&layer.bias);
     let (requant_consts, requantize) = emit_requantization(layer, name)?;
-    let zero_v = int_literal(layer.output.zero_point as i64);
-    let [min_v, max_v] = [layer.clamp.0, layer.clamp.1].map(|v| int_literal(v as i64));
-    let clamp_doc = if layer.activation == Activation::Relu { " Output clamp: the fused ReLU (the zero point) and int8's top." } else { " Output clamp: int8's range." };
+    let output_consts = emit_output_consts(layer, name);
+    let doc = layer_doc(layer, step, name);
     let common = quote! {
         const #read_at: usize = #read_v;
         const #write_at: usize = #write_v;
@@ -342,32 +398,12 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: &mut Weight
         /// int32 biases at scale s_in * s_w[c], the input zero point folded in.
         static #bias: [i32; #out_channels] = #biases;
         #requant_consts
-        const #zero_point: i32 = #zero_v;
-        #[doc = #clamp_doc]
-        const #clamp_min: i32 = #min_v;
-        const #clamp_max: i32 = #max_v;
+        #output_consts
     };
     Ok(match layer.kind {
-        QKind::Conv1d { in_len, in_channels, kernel, stride, dilation, .. } => {
-            let [in_len_c, in_channels_c, out_len_c, kernel_c, stride_c, dilation_c] =
-                ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
-            let [in_len_v, in_channels_v, out_len_v, kernel_v, stride_v, dilation_v] =
-                [in_len, in_channels, layer.kind.out_len(), kernel, stride, dilation].map(usize_literal);
-            let doc = format!(
-                " {name}: {}, {} (ONNX node `{}`). Reads arena {}..{}, writes {}..{}{}.",
-                describe(layer),
-                layer.activation.name(),
-                layer.name,
-                step.reads.offset,
-                step.reads.end(),
-                step.writes.offset,
-                step.writes.end(),
-                if step.in_place {
-                    "; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels)"
-                } else {
-                    ""
-                }
-            );
+        QKind::Conv1d { dilation, .. } => {
+            let [in_channels_c, out_len_c, kernel_c, stride_c, dilation_c] =
+                ["IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
             let accumulate = if dilation == 1 {
                 quote! {
                     let window = &arena[start..start + #kernel_c * #in_channels_c];
@@ -388,19 +424,12 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: &mut Weight
                     }
                 }
             };
+            let (shape, bounds) = (emit_conv_shape(layer, name), emit_conv_bounds(name));
             let in_place_check = step.in_place.then(|| quote! { const _: () = assert!(#out_channels <= #stride_c * #in_channels_c); });
             quote! {
-                const #in_len_c: usize = #in_len_v;
-                const #in_channels_c: usize = #in_channels_v;
-                const #out_len_c: usize = #out_len_v;
-                const #kernel_c: usize = #kernel_v;
-                const #stride_c: usize = #stride_v;
-                const #dilation_c: usize = #dilation_v;
+                #shape
                 #common
-                // Valid padding: the last window ends inside the input; both regions fit the arena.
-                const _: () = assert!((#out_len_c - 1) * #stride_c + (#kernel_c - 1) * #dilation_c < #in_len_c);
-                const _: () = assert!(#read_at + #in_len_c * #in_channels_c <= ARENA_BYTES);
-                const _: () = assert!(#write_at + #out_len_c * #out_channels <= ARENA_BYTES);
+                #bounds
                 #in_place_check
 
                 #[doc = #doc]
@@ -419,16 +448,6 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: &mut Weight
         QKind::Dense { in_features, .. } => {
             let in_features_c = const_ident(name, "IN_FEATURES");
             let in_v = usize_literal(in_features);
-            let doc = format!(
-                " {name}: {}, {} (ONNX node `{}`). Reads arena {}..{}, writes {}..{}.",
-                describe(layer),
-                layer.activation.name(),
-                layer.name,
-                step.reads.offset,
-                step.reads.end(),
-                step.writes.offset,
-                step.writes.end()
-            );
             quote! {
                 const #in_features_c: usize = #in_v;
                 #common

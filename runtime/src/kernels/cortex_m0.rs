@@ -115,74 +115,6 @@ core::arch::global_asm!(
         pop {{r4, r5, r6, r7, pc}}
     .endm
 
-    @ fn tinylidar_m0_dot8(x: *const u8, w: *const u8, taps: u32, sums: *mut [i32; 8])
-    .section .text.tinylidar_m0_dot8, "ax", %progbits
-    .global tinylidar_m0_dot8
-    .type tinylidar_m0_dot8, %function
-    .p2align 2
-    .thumb_func
-tinylidar_m0_dot8:
-    TL_ENTER
-    @ lr = the end of the whole 16-tap steps.
-    lsrs r2, r2, #4
-    lsls r2, r2, #4
-    adds r2, r0, r2
-    mov lr, r2
-    movs r2, #0
-    mov r8, r2
-    mov r9, r2
-    mov r10, r2
-    mov r11, r2
-    cmp r0, lr
-    bne 1f
-    b 3f
-1:
-    TL_QUAD8 0
-    TL_QUAD8 4
-    TL_QUAD8 8
-    TL_QUAD8 12
-    adds r0, #16
-    cmp r0, lr
-    beq 3f
-    b 1b
-3:
-    @ One 8-tap step if at least 8 taps remain.
-    mov r4, r12
-    subs r4, r4, r0
-    cmp r4, #8
-    bge 7f
-    b 4f
-7:
-    TL_QUAD8 0
-    TL_QUAD8 4
-    adds r0, #8
-4:
-    @ The last taps one at a time.
-    cmp r0, r12
-    beq 6f
-5:
-    TL_TAP8 0, 0
-    adds r0, #1
-    adds r1, #8
-    cmp r0, r12
-    bne 5b
-6:
-    pop {{r4}}
-    str r2, [r4, #0]
-    str r3, [r4, #4]
-    str r6, [r4, #8]
-    str r7, [r4, #12]
-    mov r5, r8
-    str r5, [r4, #16]
-    mov r5, r9
-    str r5, [r4, #20]
-    mov r5, r10
-    str r5, [r4, #24]
-    mov r5, r11
-    str r5, [r4, #28]
-    TL_LEAVE
-    .size tinylidar_m0_dot8, . - tinylidar_m0_dot8
-
     @ fn tinylidar_m0_dot4(x: *const u8, w: *const u8, taps: u32, sums: *mut [i32; 4])
     .section .text.tinylidar_m0_dot4, "ax", %progbits
     .global tinylidar_m0_dot4
@@ -271,21 +203,26 @@ tinylidar_m0_dot4:
         mov r11, r2
     .endm
 
+    @ Stores the 8 sums as 8 words at \base + \at, the high ones through \tmp.
+    .macro TL_SAVE8 base, at, tmp
+        str r2, [\base, #(\at + 0)]
+        str r3, [\base, #(\at + 4)]
+        str r6, [\base, #(\at + 8)]
+        str r7, [\base, #(\at + 12)]
+        mov \tmp, r8
+        str \tmp, [\base, #(\at + 16)]
+        mov \tmp, r9
+        str \tmp, [\base, #(\at + 20)]
+        mov \tmp, r10
+        str \tmp, [\base, #(\at + 24)]
+        mov \tmp, r11
+        str \tmp, [\base, #(\at + 28)]
+    .endm
+
     @ Stores the 8 sums at the block pointer [sp, #8] and advances it by one block.
     .macro TL_STORE8
         ldr r4, [sp, #8]
-        str r2, [r4, #0]
-        str r3, [r4, #4]
-        str r6, [r4, #8]
-        str r7, [r4, #12]
-        mov r5, r8
-        str r5, [r4, #16]
-        mov r5, r9
-        str r5, [r4, #20]
-        mov r5, r10
-        str r5, [r4, #24]
-        mov r5, r11
-        str r5, [r4, #28]
+        TL_SAVE8 r4, 0, r5
         adds r4, #32
         str r4, [sp, #8]
     .endm
@@ -328,18 +265,7 @@ tinylidar_m0_dot4:
     @ Requantizes the 8 sums into 8 output bytes at [sp, #8] (then advanced by 8) with the channels
     @ at [sp, #20] (advanced by 8 channels); keeps the weight pointer r1.
     .macro TL_RELU8
-        str r2, [sp, #24]
-        str r3, [sp, #28]
-        str r6, [sp, #32]
-        str r7, [sp, #36]
-        mov r4, r8
-        str r4, [sp, #40]
-        mov r4, r9
-        str r4, [sp, #44]
-        mov r4, r10
-        str r4, [sp, #48]
-        mov r4, r11
-        str r4, [sp, #52]
+        TL_SAVE8 sp, 24, r4
         mov r8, r1
         movs r4, #1
         lsls r4, r4, #21
@@ -515,7 +441,6 @@ const _: () = assert!(super::SPLIT_PIECE_BITS == 11 && super::SPLIT_ACC_MAX == (
 const _: () = assert!(core::mem::size_of::<super::ReluChannel>() == 24 && core::mem::align_of::<super::ReluChannel>() == 4);
 
 extern "C" {
-    fn tinylidar_m0_dot8(x: *const u8, w: *const u8, taps: u32, sums: *mut [i32; 8]);
     fn tinylidar_m0_dot4(x: *const u8, w: *const u8, taps: u32, sums: *mut [i32; 4]);
     fn tinylidar_m0_dot8_blocks(
         x: *const u8,
@@ -528,8 +453,8 @@ extern "C" {
 }
 
 /// Sets `sums` to the dot products of `x` with `w` (`LANES` weights per input, as many inputs as
-/// both hold) with the assembly loop for 8 or 4 lanes and returns true; false for other lane
-/// counts (or a row longer than u32 taps), leaving `sums` alone.
+/// both hold) with the assembly loop for 8 lanes (the row routine with one block) or 4 and returns
+/// true; false for other lane counts (or a row longer than u32 taps), leaving `sums` alone.
 #[inline(always)]
 pub fn sums<const LANES: usize>(x: &[u8], w: &[u8], sums: &mut [i32; LANES]) -> bool {
     let taps = x.len().min(w.len() / LANES);
@@ -539,7 +464,9 @@ pub fn sums<const LANES: usize>(x: &[u8], w: &[u8], sums: &mut [i32; LANES]) -> 
     // writes exactly the LANES i32 of `sums`; it restores every register AAPCS asks it to keep.
     #[allow(unsafe_code)]
     match LANES {
-        8 => unsafe { tinylidar_m0_dot8(x.as_ptr(), w.as_ptr(), taps, sums_ptr.cast()) },
+        8 => unsafe {
+            tinylidar_m0_dot8_blocks(x.as_ptr(), w.as_ptr(), taps, sums_ptr.cast(), 1, core::ptr::null());
+        },
         4 => unsafe { tinylidar_m0_dot4(x.as_ptr(), w.as_ptr(), taps, sums_ptr.cast()) },
         _ => return false,
     }
