@@ -85,13 +85,22 @@ impl Board {
     /// Builds the firmware of the crate in `dir` (release, offline) and returns a copy of its ELF
     /// beside the crate.
     fn build_firmware(&self, dir: &Path) -> PathBuf {
+        let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+        let built = self.build_bin(dir, self.firmware);
+        let elf = dir.with_extension("elf");
+        std::fs::copy(built, &elf).expect("the ELF is there");
+        elf
+    }
+
+    /// Builds binary `bin` of the crate in `dir` (release, offline) in the board's target folder
+    /// and returns its ELF there. The caller holds [`BUILD`].
+    fn build_bin(&self, dir: &Path, bin: &str) -> PathBuf {
         let target_dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{}-build", self.target));
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
         let started = Instant::now();
         // From the crate's folder: its .cargo/config.toml selects the target triple.
         let build = Command::new(cargo)
-            .args(["build", "--release", "--quiet", "--offline", "--bin", self.firmware])
+            .args(["build", "--release", "--quiet", "--offline", "--bin", bin])
             .current_dir(dir)
             .env("CARGO_TARGET_DIR", &target_dir)
             .env_remove("RUSTFLAGS")
@@ -108,10 +117,8 @@ impl Board {
             self.triple
         );
         assert!(!stderr.contains("warning"), "builds without warnings:\n{stderr}");
-        eprintln!("{}: built {} in {:.1?}", self.target, dir.display(), started.elapsed());
-        let elf = dir.with_extension("elf");
-        std::fs::copy(target_dir.join(self.triple).join("release").join(self.firmware), &elf).expect("the ELF is there");
-        elf
+        eprintln!("{}: built {} of {} in {:.1?}", self.target, bin, dir.display(), started.elapsed());
+        target_dir.join(self.triple).join("release").join(bin)
     }
 
     /// Starts the firmware under QEMU with the UART on a pipe, and the link to it.
@@ -259,4 +266,46 @@ fn l_int8_run<H: tinylidar_runtime::firmware::Model>(board: &Board, name: &str, 
     assert!(report.scans >= min_scans, "only {} scans in {budget:?}", report.scans);
     assert_eq!((report.identical, report.stats.inferences as usize), (report.scans, report.scans), "{:?}", report.stats);
     println!("{} L int8 ({name}): {} scans bit-identical\n{}", board.target, report.scans, report.latency_table(Some(0)));
+}
+
+/// Builds binary `bin` of the board's template as it is in the repository (its default model) and
+/// runs it under QEMU with nothing on its UART's input: its output lines up to `done`, or those
+/// that came within `timeout`.
+#[allow(dead_code, reason = "only the qemu-m0 template has such a binary (`kernels`)")]
+pub fn run_template_bin(board: &Board, bin: &str, timeout: Duration) -> Vec<String> {
+    use std::io::BufRead;
+    board.require_qemu();
+    let elf = {
+        let _lock = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+        board.build_bin(&root().join("targets").join(board.target), bin)
+    };
+    let mut child = Command::new(board.qemu)
+        .args(board.qemu_args)
+        .arg("-kernel")
+        .arg(&elf)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .unwrap_or_else(|e| panic!("{} starts: {e}", board.qemu));
+    let stdout = child.stdout.take().expect("piped");
+    let _qemu = Qemu(child);
+    let (lines, received) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
+            if lines.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    let deadline = Instant::now() + timeout;
+    let mut output = Vec::new();
+    while let Ok(line) = received.recv_timeout(deadline.saturating_duration_since(Instant::now())) {
+        let done = line == "done";
+        output.push(line);
+        if done {
+            break;
+        }
+    }
+    output
 }
