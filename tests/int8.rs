@@ -74,31 +74,44 @@ fn generated_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_
     }
 }
 
-/// The Cortex-M0-shaped modules (`--target pico`'s loops: offset-binary, channel-blocked, their
-/// kernel's portable twin on the host) give the reference interpreter's bits too, and the float
+/// A shape's modules give the reference interpreter's bits on every recorded scan, and the float
 /// outputs of the portable module of the same calibration.
-#[test]
-fn cortex_m0_shaped_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_scan() {
-    assert_eq!(models::M0_MODELS.len(), 8, "every bundled model and the tiny test model have a Cortex-M0-shaped module");
-    for m0 in models::M0_MODELS {
-        let portable = CompiledInt8Model::named(m0.name).expect("the portable module of the same model");
+fn shape_is_bit_exact(shape: &str, modules: &[CompiledInt8Model]) {
+    assert_eq!(modules.len(), 8, "every bundled model and the tiny test model have a module in the {shape} shape");
+    for shaped in modules {
+        let portable = CompiledInt8Model::named(shaped.name).expect("the portable module of the same model");
         let Calibrated { scans, graph } = calibrated(portable);
         let mut mismatches = 0;
         for (index, scan) in scans.iter().enumerate() {
             let input = reference::quantize_input(&graph, scan);
-            let got_input: Vec<i8> = scan.iter().map(|&x| (m0.quantize_input)(x)).collect();
-            assert_eq!(got_input, input, "{} scan {index}: input quantization differs", m0.name);
-            let (want, got) = (reference::run_quantized(&graph, &input), m0.run_quantized(&input));
+            let got_input: Vec<i8> = scan.iter().map(|&x| (shaped.quantize_input)(x)).collect();
+            assert_eq!(got_input, input, "{} scan {index}: input quantization differs", shaped.name);
+            let (want, got) = (reference::run_quantized(&graph, &input), shaped.run_quantized(&input));
             if got != want {
                 mismatches += 1;
-                eprintln!("{} (Cortex-M0 shape) scan {index}: generated {got:?}, reference {want:?}", m0.name);
+                eprintln!("{} ({shape} shape) scan {index}: generated {got:?}, reference {want:?}", shaped.name);
             }
-            let (got, want) = (m0.run(scan), portable.run(scan));
-            assert_eq!(got.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), want.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), "{} scan {index}", m0.name);
+            let (got, want) = (shaped.run(scan), portable.run(scan));
+            assert_eq!(got.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), want.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), "{} scan {index}", shaped.name);
         }
-        println!("{:<26} Cortex-M0 shape: {} scans bit-exact", m0.name, scans.len() - mismatches);
-        assert_eq!(mismatches, 0, "{}: the Cortex-M0 shape differs from the reference interpreter", m0.name);
+        println!("{:<26} {shape} shape: {} scans bit-exact", shaped.name, scans.len() - mismatches);
+        assert_eq!(mismatches, 0, "{}: the {shape} shape differs from the reference interpreter", shaped.name);
     }
+}
+
+/// The Cortex-M0-shaped modules (`--target pico`'s loops: offset-binary, channel-blocked, their
+/// kernel's portable twin on the host).
+#[test]
+fn cortex_m0_shaped_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_scan() {
+    shape_is_bit_exact("Cortex-M0", models::M0_MODELS);
+}
+
+/// The tiled modules (the host and Jetson loops), in this build's form of their kernel: the
+/// portable twin in a baseline build, the AVX-512 VNNI intrinsics in one that enables them
+/// (tests/native_kernels.rs runs such a build).
+#[test]
+fn tiled_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_scan() {
+    shape_is_bit_exact("tiled", models::TILED_MODELS);
 }
 
 /// Inputs the recorded scans never contain still quantize identically: out-of-range, negative,

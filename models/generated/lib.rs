@@ -201,6 +201,7 @@ macro_rules! bundled {
         prequantized { $($qname:ident $litert:ident $tflm:ident $qdq:literal;)* }
         floatio { $($floatio:ident;)* }
         cortex_m0 { $($m0name:ident $m0:ident $m0onnx:literal;)* }
+        tiled { $($tname:ident $tiled:ident $tonnx:literal;)* }
     ) => {
         /// The generated modules, one per model (`models::tinylidarnet_l`, ...).
         #[path = "modules"]
@@ -210,6 +211,7 @@ macro_rules! bundled {
             $(pub mod $litert; pub mod $tflm;)*
             $(pub mod $floatio;)*
             $(pub mod $m0;)*
+            $(pub mod $tiled;)*
 
             /// Every compiled model, in file-name order (the tiny test model last).
             pub const MODELS: &[CompiledModel] = &[$(fp32!($name, $onnx)),*];
@@ -221,6 +223,11 @@ macro_rules! bundled {
             /// is the assembly's portable twin), each compiled from the same calibration as the
             /// `INT8_MODELS` entry of the same name.
             pub const M0_MODELS: &[CompiledInt8Model] = &[$(int8!($m0name => $m0, $m0onnx)),*];
+
+            /// The tiled int8 modules (the host and Jetson loops: AVX-512 VNNI intrinsics in a build
+            /// that enables them, their portable twin otherwise), each compiled from the same
+            /// calibration as the `INT8_MODELS` entry of the same name.
+            pub const TILED_MODELS: &[CompiledInt8Model] = &[$(int8!($tname => $tiled, $tonnx)),*];
 
             /// Every pre-quantized fixture, once per runtime.
             pub const PREQUANTIZED_MODELS: &[PrequantizedModel] = &[
@@ -266,5 +273,16 @@ bundled! {
         tinylidarnet_m tinylidarnet_m_int8_m0 "models/tinylidarnet_m.onnx";
         tinylidarnet_s tinylidarnet_s_int8_m0 "models/tinylidarnet_s.onnx";
         tiny_cnn tiny_cnn_int8_m0 "tests/data/models/tiny_cnn.onnx";
+    }
+    // The tiled shape (`<name>_int8_tiled`) of the same models: the host and Jetson loops.
+    tiled {
+        mlp256_l mlp256_l_int8_tiled "models/mlp256_l.onnx";
+        mlp256_m mlp256_m_int8_tiled "models/mlp256_m.onnx";
+        mlp256_s mlp256_s_int8_tiled "models/mlp256_s.onnx";
+        tinylidarnet_l tinylidarnet_l_int8_tiled "models/tinylidarnet_l.onnx";
+        tinylidarnet_l_torch tinylidarnet_l_torch_int8_tiled "models/tinylidarnet_l_torch.onnx";
+        tinylidarnet_m tinylidarnet_m_int8_tiled "models/tinylidarnet_m.onnx";
+        tinylidarnet_s tinylidarnet_s_int8_tiled "models/tinylidarnet_s.onnx";
+        tiny_cnn tiny_cnn_int8_tiled "tests/data/models/tiny_cnn.onnx";
     }
 }

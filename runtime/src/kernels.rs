@@ -206,6 +206,7 @@ const VALUE_OFFSET: i32 = 128;
 
 #[cfg(all(target_arch = "arm", not(target_feature = "v7")))]
 pub mod cortex_m0;
+pub mod tiled;
 
 #[cfg(test)]
 mod tests {

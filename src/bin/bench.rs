@@ -60,8 +60,16 @@ fn cpu_description() -> String {
     format!("{model} ({}{vnni})", if has.is_empty() { "no AVX".to_string() } else { has.join(" ") })
 }
 
-/// int8 and fp32 microseconds per model from `bench/native` built for this CPU.
-fn native(models: &[(&str, Vec<Vec<f32>>)], rounds: usize) -> Result<std::collections::HashMap<String, (f64, f64)>, String> {
+/// Microseconds per model from `bench/native` built for this CPU.
+#[derive(Clone, Copy)]
+struct Native {
+    int8: f64,
+    tiled: f64,
+    fp32: f64,
+}
+
+/// int8 (portable and tiled) and fp32 microseconds per model from `bench/native` built for this CPU.
+fn native(models: &[(&str, Vec<Vec<f32>>)], rounds: usize) -> Result<std::collections::HashMap<String, Native>, String> {
     let target_dir = root().join("target/bench-native");
     let scans_dir = target_dir.join("scans");
     std::fs::create_dir_all(&scans_dir).map_err(|e| format!("{}: {e}", scans_dir.display()))?;
@@ -89,8 +97,8 @@ fn native(models: &[(&str, Vec<Vec<f32>>)], rounds: usize) -> Result<std::collec
     let text = String::from_utf8_lossy(&output.stdout);
     text.lines()
         .map(|line| match line.split_whitespace().collect::<Vec<_>>().as_slice() {
-            [name, int8, fp32] => match (int8.parse(), fp32.parse()) {
-                (Ok(int8), Ok(fp32)) => Ok((name.to_string(), (int8, fp32))),
+            [name, int8, tiled, fp32] => match (int8.parse(), tiled.parse(), fp32.parse()) {
+                (Ok(int8), Ok(tiled), Ok(fp32)) => Ok((name.to_string(), Native { int8, tiled, fp32 })),
                 _ => Err(format!("bench/native: unreadable line {line:?}")),
             },
             _ => Err(format!("bench/native: unreadable line {line:?}")),
@@ -156,13 +164,15 @@ fn run(args: Args) -> Result<(), String> {
         args.rounds,
         recording.scans.len()
     );
+    println!("i8 = the portable int8 module (<name>_int8), tiled = the tiled one (<name>_int8_tiled, the host and Jetson shape); same bits");
     println!(
-        "{:<15} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>11} {:>12} {:>13}",
-        "model", "tract f32", "f32 base", "f32 cpu", "i8 base", "i8 cpu", "LiteRT i8", "tract/f32b", "tract/i8b", "LiteRT/i8cpu", "LiteRT/i8base"
+        "{:<15} {:>9} {:>8} {:>8} {:>8} {:>10} {:>9} {:>9} {:>11} {:>12} {:>13} {:>14}",
+        "model", "tract f32", "f32 base", "f32 cpu", "i8 base", "tiled base", "tiled cpu", "LiteRT i8", "tract/f32cpu", "tract/tiledb", "LiteRT/tiledc", "LiteRT/tiledb"
     );
     for name in PAPER_MODELS {
         let fp32 = CompiledModel::named(name).ok_or(format!("{name} is not compiled into this binary"))?;
         let int8 = CompiledInt8Model::named(name).ok_or(format!("{name} int8 is not compiled into this binary"))?;
+        let tiled = tinylidar::models::TILED_MODELS.iter().find(|m| m.name == name).ok_or(format!("{name} tiled int8 is not compiled into this binary"))?;
         let graph = import_path(fp32.onnx.as_ref()).map_err(|e| e.to_string())?;
         let scans = &inputs.iter().find(|(n, _)| *n == name).ok_or("invariant: every model's inputs were made")?.1;
         let tract = TractReference::load(fp32.onnx.as_ref(), &graph.source.input_shape).map_err(|e| e.to_string())?;
@@ -173,9 +183,11 @@ fn run(args: Args) -> Result<(), String> {
         }
         (fp32.time)(scans, 1);
         (int8.time)(scans, 1);
+        (tiled.time)(scans, 1);
         let mut tract_us = f64::INFINITY;
         let mut ours_us = f64::INFINITY;
         let mut int8_us = f64::INFINITY;
+        let mut tiled_us = f64::INFINITY;
         for _ in 0..args.rounds.max(1) {
             tract_us = tract_us.min(best(1, n, || {
                 let start = Instant::now();
@@ -186,25 +198,30 @@ fn run(args: Args) -> Result<(), String> {
             }));
             ours_us = ours_us.min(per_inference((fp32.time)(scans, 1), n));
             int8_us = int8_us.min(per_inference((int8.time)(scans, 1), n));
+            tiled_us = tiled_us.min(per_inference((tiled.time)(scans, 1), n));
         }
         let lite = litert.as_ref().and_then(|v| v["models"][name]["int8"]["invoke_us"]["median"].as_f64());
         let host = native.as_ref().and_then(|n| n.get(name)).copied();
         let fmt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
         let ratio = |a: Option<f64>, b: Option<f64>| a.zip(b).map_or("-".to_string(), |(a, b)| format!("{:.2}x", a / b));
         println!(
-            "{:<15} {:>9.1} {:>9.1} {:>9} {:>9.1} {:>9} {:>9} {:>11} {:>11} {:>12} {:>13}",
+            "{:<15} {:>9.1} {:>8.1} {:>8} {:>8.1} {:>10.1} {:>9} {:>9} {:>11} {:>12} {:>13} {:>14}",
             name,
             tract_us,
             ours_us,
-            fmt(host.map(|h| h.1)),
+            fmt(host.map(|h| h.fp32)),
             int8_us,
-            fmt(host.map(|h| h.0)),
+            tiled_us,
+            fmt(host.map(|h| h.tiled)),
             fmt(lite),
-            ratio(Some(tract_us), Some(ours_us)),
-            ratio(Some(tract_us), Some(int8_us)),
-            ratio(lite, host.map(|h| h.0)),
-            ratio(lite, Some(int8_us))
+            ratio(Some(tract_us), host.map(|h| h.fp32)),
+            ratio(Some(tract_us), Some(tiled_us)),
+            ratio(lite, host.map(|h| h.tiled)),
+            ratio(lite, Some(tiled_us))
         );
+        if let Some(h) = host {
+            eprintln!("{name}: portable int8 built for this CPU {:.1} us", h.int8);
+        }
     }
     println!("ratios > 1 mean ours is faster; LiteRT = models/litert_bench.py invoke_us median (int8 already in the input tensor: no Python or quantization cost), ours = f32 in, quantize, run, dequantize");
     Ok(())

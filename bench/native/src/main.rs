@@ -1,15 +1,53 @@
 //! `tinylidar-native-bench SCANS_DIR ROUNDS`: for every `SCANS_DIR/<model>.f32` (the model inputs of
 //! the recorded scans, little-endian f32, one scan after another, written by `tinylidar-bench`),
-//! the best-of-`ROUNDS` microseconds per inference of the generated int8 and fp32 `predict`, one
-//! line per model: `<model> <int8 us> <fp32 us>`. Built for the host CPU by `tinylidar-bench`.
+//! the best-of-`ROUNDS` microseconds per inference of the generated int8 (portable and tiled shapes)
+//! and fp32 `predict`, one line per model: `<model> <int8 us> <tiled int8 us> <fp32 us>`. Built for
+//! the host CPU by `tinylidar-bench`.
+//!
+//! `tinylidar-native-bench --check DIR`: for every `DIR/<model>.i8` (quantized inputs, one scan of
+//! `INPUT_LEN` bytes after another), runs the tiled int8 module's `predict_quantized` on each scan
+//! and writes the raw int8 outputs to `DIR/<model>.<arch>.out`, for tests/native_kernels.rs to
+//! compare with the portable module: the same crate built for AVX-512 VNNI and cross-built for
+//! aarch64 runs each kernel shape on the recorded scans.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use tinylidar_models::{CompiledInt8Model, CompiledModel};
 
+/// `--check DIR`: the tiled modules' outputs on the inputs in `DIR`.
+fn check(dir: &str) -> ExitCode {
+    let mut checked = 0;
+    for model in tinylidar_models::models::TILED_MODELS {
+        let input = PathBuf::from(dir).join(format!("{}.i8", model.name));
+        let Ok(bytes) = std::fs::read(&input) else { continue };
+        if model.input_len == 0 || bytes.len() % model.input_len != 0 {
+            eprintln!("tinylidar-native-bench: {} holds no whole scans of {} values", input.display(), model.input_len);
+            return ExitCode::FAILURE;
+        }
+        let mut outputs = Vec::new();
+        for scan in bytes.chunks_exact(model.input_len) {
+            let scan: Vec<i8> = scan.iter().map(|&b| b as i8).collect();
+            outputs.extend(model.run_quantized(&scan).iter().map(|&q| q as u8));
+        }
+        let output = PathBuf::from(dir).join(format!("{}.{}.out", model.name, std::env::consts::ARCH));
+        if let Err(e) = std::fs::write(&output, outputs) {
+            eprintln!("tinylidar-native-bench: {}: {e}", output.display());
+            return ExitCode::FAILURE;
+        }
+        checked += 1;
+    }
+    println!("{checked} tiled modules run, kernel {}", tinylidar_runtime::kernels::tiled::KERNEL);
+    ExitCode::SUCCESS
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if let [flag, dir] = args.as_slice() {
+        if flag == "--check" {
+            return check(dir);
+        }
+    }
     let [dir, rounds] = args.as_slice() else {
         eprintln!("usage: tinylidar-native-bench SCANS_DIR ROUNDS");
         return ExitCode::FAILURE;
@@ -28,7 +66,8 @@ fn main() -> ExitCode {
     entries.sort();
     for path in entries {
         let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default().to_string();
-        let (Some(int8), Some(fp32)) = (CompiledInt8Model::named(&name), CompiledModel::named(&name)) else {
+        let tiled = tinylidar_models::models::TILED_MODELS.iter().find(|m| m.name == name);
+        let (Some(int8), Some(tiled), Some(fp32)) = (CompiledInt8Model::named(&name), tiled, CompiledModel::named(&name)) else {
             eprintln!("tinylidar-native-bench: {name} is not a bundled model");
             return ExitCode::FAILURE;
         };
@@ -45,16 +84,18 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
         let scans: Vec<Vec<f32>> = values.chunks_exact(int8.input_len).map(<[f32]>::to_vec).collect();
-        // Warm up (page in the weights), then interleave the two modules round by round.
+        // Warm up (page in the weights), then interleave the modules round by round.
         (int8.time)(&scans, 1);
+        (tiled.time)(&scans, 1);
         (fp32.time)(&scans, 1);
         let per = |d: std::time::Duration| d.as_secs_f64() * 1e6 / scans.len() as f64;
-        let (mut int8_us, mut fp32_us) = (f64::INFINITY, f64::INFINITY);
+        let (mut int8_us, mut tiled_us, mut fp32_us) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
         for _ in 0..rounds.max(1) {
             int8_us = int8_us.min(per((int8.time)(&scans, 1)));
+            tiled_us = tiled_us.min(per((tiled.time)(&scans, 1)));
             fp32_us = fp32_us.min(per((fp32.time)(&scans, 1)));
         }
-        println!("{name} {int8_us} {fp32_us}");
+        println!("{name} {int8_us} {tiled_us} {fp32_us}");
     }
     ExitCode::SUCCESS
 }

@@ -9,7 +9,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use super::helpers::{f32_literal, i32_vector, int_literal, int_vector, usize_literal};
-use super::{blocked, const_ident, ident, math, CodegenError, Kernels, WeightsFile};
+use super::{blocked, const_ident, ident, math, tiled, CodegenError, Kernels, WeightsFile};
 use crate::ir::Activation;
 use crate::plan::{ArenaPlan, ArenaStep};
 use crate::quantize::fixed::{SplitMultiplier, F64_SIGNIFICANT_BITS, SPLIT_ACC_MAX, SPLIT_PIECE_BITS};
@@ -28,15 +28,22 @@ pub(super) fn emit_body(plan: &ArenaPlan, names: &[String], weights: &mut Weight
             match kernels {
                 Kernels::Portable => emit_layer(layer, step, name, weights),
                 Kernels::CortexM0 => blocked::emit_layer(layer, step, name, weights),
+                Kernels::Tiled => tiled::emit_layer(layer, step, name, weights),
             }
         })
         .collect::<Result<Vec<_>, _>>()?;
     let uses = |rule: Requantization| plan.graph.layers.iter().any(|l| l.requantization == rule);
     // Layers in the Cortex-M0 shape's fused ReLU form requantize with the runtime's
-    // `kernels::ReluChannel`, not the module's split helpers.
-    let fused = |l: &QLayer| kernels == Kernels::CortexM0 && blocked::fused_relu(l);
+    // `kernels::ReluChannel`, not the module's split helpers; the tiled kernel's layers with its
+    // `tiled::ChannelBlock`.
+    let in_kernel = |l: &QLayer| match kernels {
+        Kernels::Portable => false,
+        Kernels::CortexM0 => blocked::fused_relu(l),
+        Kernels::Tiled => tiled::tiled_relu(l),
+    };
+    let fused = |l: &QLayer| in_kernel(l) || (kernels == Kernels::Tiled && blocked::fused_relu(l));
     let split = plan.graph.layers.iter().any(|l| uses_split(l) && !fused(l));
-    let wide = plan.graph.layers.iter().any(|l| l.requantization == Requantization::Gemmlowp && !uses_split(l));
+    let wide = plan.graph.layers.iter().any(|l| l.requantization == Requantization::Gemmlowp && !uses_split(l) && !in_kernel(l));
     let fixed = emit_fixed_point(wide, split, kernels);
     let exact = uses(Requantization::RoundedDouble).then(emit_exact_f64_rounding);
     let tanh = (plan.graph.output_activation == Activation::Tanh && plan.graph.activation_output.is_none()).then(math::emit_tanh);
@@ -160,8 +167,10 @@ pub(super) fn header_notes(plan: &ArenaPlan, kernels: Kernels) -> Vec<String> {
         "(`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the".to_string(),
         "division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.".to_string(),
     ];
-    if kernels == Kernels::CortexM0 {
-        lines.extend(blocked::header_notes());
+    match kernels {
+        Kernels::Portable => {}
+        Kernels::CortexM0 => lines.extend(blocked::header_notes()),
+        Kernels::Tiled => lines.extend(tiled::header_notes()),
     }
     if graph.layers.iter().any(|l| l.requantization == Requantization::RoundedDouble) {
         lines.extend([
@@ -237,7 +246,7 @@ pub(super) fn emit_consts(plan: &ArenaPlan) -> TokenStream {
 fn arena_element(kernels: Kernels) -> TokenStream {
     match kernels {
         Kernels::Portable => quote! { i8 },
-        Kernels::CortexM0 => quote! { u8 },
+        Kernels::CortexM0 | Kernels::Tiled => quote! { u8 },
     }
 }
 
@@ -274,7 +283,7 @@ fn emit_entry_points(plan: &ArenaPlan, names: &[String], kernels: Kernels) -> To
             quote! { #input.copy_from_slice(scan); },
             quote! { raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]); },
         ),
-        Kernels::CortexM0 => (
+        Kernels::CortexM0 | Kernels::Tiled => (
             quote! { *q = to_offset_binary(quantize_input(x)); },
             quote! {
                 for (q, &x) in #input.iter_mut().zip(scan) {
@@ -526,6 +535,10 @@ fn emit_fixed_point(gemmlowp: bool, split: bool, kernels: Kernels) -> TokenStrea
     let dot = match kernels {
         Kernels::Portable => emit_dot_i8(),
         Kernels::CortexM0 => blocked::emit_helpers(),
+        Kernels::Tiled => {
+            let (blocked, tiled) = (blocked::emit_helpers(), tiled::emit_helpers());
+            quote! { #blocked #tiled }
+        }
     };
     quote! {
         #dot

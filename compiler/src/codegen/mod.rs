@@ -20,6 +20,7 @@ mod fp32;
 pub mod helpers;
 pub mod int8;
 mod math;
+pub mod tiled;
 /// The generated modules' `tanh`, compiled into the compiler too: host tools use the same bits.
 pub mod tanh;
 
@@ -67,6 +68,11 @@ pub enum Kernels {
     /// bytes, and the dot products come from `tinylidar_runtime::kernels`, which runs them in
     /// assembly on ARMv6-M. The module then needs the runtime crate beside it.
     CortexM0,
+    /// For 64-bit application cores (x86-64 hosts, the Jetson's aarch64): offset-binary activations
+    /// as in the Cortex-M0 shape, and the fused-ReLU layers computed a tile of output rows x 16
+    /// channels at a time by `tinylidar_runtime::kernels::tiled` ([`tiled`]): AVX-512 VNNI
+    /// intrinsics when the build enables them, else their portable twin. Needs the runtime crate.
+    Tiled,
 }
 
 impl Kernels {
@@ -148,6 +154,13 @@ impl WeightsFile {
         at
     }
 
+    /// Appends bytes at the next multiple of `align` (zero bytes before them); returns their byte
+    /// offset.
+    pub(crate) fn push_bytes_aligned(&mut self, bytes: &[u8], align: usize) -> usize {
+        self.bytes.resize(self.bytes.len().next_multiple_of(align), 0);
+        self.push_bytes(bytes)
+    }
+
     /// Appends f32 values, little-endian; returns their byte offset.
     pub(crate) fn push_f32(&mut self, values: &[f32]) -> usize {
         let at = self.bytes.len();
@@ -179,12 +192,13 @@ pub fn generate(plan: &Plan, report: &Report, options: &Options) -> Result<Modul
         Plan::Fp32(p) => (fp32::header_notes(), fp32::emit_consts(p), fp32::emit_body(p, &names, &mut weights)),
         Plan::Int8(p) => (int8::header_notes(p, options.kernels), int8::emit_consts(p), int8::emit_body(p, &names, &mut weights, options.kernels)?),
     };
-    let calls_runtime = matches!(plan, Plan::Int8(_)) && options.kernels == Kernels::CortexM0;
+    let calls_runtime = matches!(plan, Plan::Int8(_)) && options.kernels != Kernels::Portable;
     let sha256 = helpers::sha256_hex(&weights.bytes);
     let header = emit_header(report, &names, &notes, &weights_file_name(&name), weights.bytes.len(), &sha256, calls_runtime);
     let common = emit_model_consts(plan.source(), report);
     let metadata = emit_metadata(plan.metadata());
-    let weights_file = emit_weights_file(&name, weights.bytes.len(), &sha256);
+    let aligned = matches!(plan, Plan::Int8(_)) && options.kernels == Kernels::Tiled;
+    let weights_file = emit_weights_file(&name, weights.bytes.len(), &sha256, aligned);
     let tokens = quote! {
         #header
         #common
@@ -350,9 +364,34 @@ fn emit_model_consts(source: &Source, report: &Report) -> TokenStream {
 
 /// The weights file: its name, length (checked at compile time) and sha256, and the const slicer
 /// every layer takes its matrix with.
-fn emit_weights_file(name: &str, len: usize, sha256: &str) -> TokenStream {
+/// The weights file's constants and the `weights` slicer. `aligned`: the bytes start at a multiple
+/// of [`tiled::WEIGHTS_ALIGN`] (the tiled shape's layers start at such offsets too, so the kernel's
+/// 64-byte loads never straddle two cache lines).
+fn emit_weights_file(name: &str, len: usize, sha256: &str, aligned: bool) -> TokenStream {
     let file = weights_file_name(name);
     let len = usize_literal(len);
+    if aligned {
+        let align = proc_macro2::Literal::usize_unsuffixed(tiled::WEIGHTS_ALIGN);
+        return quote! {
+            /// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
+            pub const WEIGHTS_FILE: &str = #file;
+            /// sha256 of [`WEIGHTS_FILE`]'s bytes.
+            pub const WEIGHTS_SHA256: &str = #sha256;
+            /// Bytes of [`WEIGHTS_FILE`].
+            pub const WEIGHTS_LEN: usize = #len;
+            /// Bytes aligned to a cache line: every layer's weights start on one.
+            #[repr(C, align(#align))]
+            struct CacheAligned([u8; WEIGHTS_LEN]);
+            /// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
+            /// flash. A file of another length does not compile.
+            static WEIGHTS: CacheAligned = CacheAligned(*include_bytes!(#file));
+
+            /// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
+            const fn weights(at: usize, len: usize) -> &'static [u8] {
+                WEIGHTS.0.split_at(at).1.split_at(len).0
+            }
+        };
+    }
     quote! {
         /// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
         pub const WEIGHTS_FILE: &str = #file;

@@ -1,0 +1,659 @@
+//! The tiled shape's kernel for 64-bit application cores (x86-64 hosts, the Jetson's aarch64):
+//! one call computes whole output rows of a layer that ends in the fused ReLU, register-tiled.
+//!
+//! # Layout
+//!
+//! - Inputs are the arena's offset-binary bytes (`u = x + 128`, a `u8`), weights plain int8
+//!   (two's-complement bytes), so a product is `u8 x i8`: the operand order of x86's
+//!   `vpdpbusd`, which sums [`GROUP`] such products into each 32-bit lane. The generated module
+//!   folds the offset into its biases: `sum(x w) = sum(u w) - 128 sum(w)`.
+//! - Output channels go in blocks of [`LANES`] (one 512-bit register of sums), inputs in groups of
+//!   [`GROUP`]. The compiler packs a layer's weights `[group][block][lane][GROUP]`, zero past the
+//!   row and past the channels ([`packed_len`] bytes), the order the loop reads them: one 64-byte
+//!   load holds a group of every lane of a block, and a tile's blocks of one group are adjacent, so
+//!   a layer's weights stream through the caches in one pass.
+//! - A tile of [`TILE_ROWS`] output rows shares each weight load and each tile row's broadcast input
+//!   group feeds every block: up to 4 rows x 4 blocks = 16 accumulators stay in registers.
+//! - The requantization is gemmlowp's, exact, in 64-bit lanes ([`ChannelBlock`]): for the fused
+//!   ReLU at int8's bottom a stored output is `min((max(acc, 0) M + R) >> (31 + r), 255)`.
+//!
+//! # Shapes per architecture
+//!
+//! Built with AVX-512 VNNI (`-C target-cpu=native` on such a CPU, or `-C
+//! target-feature=+avx512f,+avx512bw,+avx512vl,+avx512vnni`), x86-64 runs the intrinsics of `avx512`: the build
+//! chooses, nothing is dispatched at run time. Every other build runs [`relu_rows_portable`], the
+//! intrinsics' twin, plain loops over the same packing that LLVM vectorises for what the target
+//! has. `tests/int8.rs` checks the tiled modules against the reference interpreter on every
+//! recorded scan in the workspace's build, and `tests/native_kernels.rs` checks an AVX-512 build
+//! of the same modules against it bit for bit.
+
+/// Which form of [`relu_rows`] this build runs: `avx512-vnni`, `sse2` (x86-64 without AVX-512
+/// VNNI) or `portable` (every other target).
+pub const KERNEL: &str = if cfg!(all(target_arch = "x86_64", target_feature = "avx512f", target_feature = "avx512bw", target_feature = "avx512vl", target_feature = "avx512vnni")) {
+    "avx512-vnni"
+} else if cfg!(target_arch = "x86_64") {
+    "sse2"
+} else {
+    "portable"
+};
+
+/// Output channels per block: the 32-bit lanes of one 512-bit register.
+pub const LANES: usize = 16;
+/// Inputs per lane per step: the bytes `vpdpbusd` sums into one 32-bit lane.
+pub const GROUP: usize = 4;
+/// Output rows per tile: the rows that share each weight load.
+pub const TILE_ROWS: usize = 4;
+/// gemmlowp's nudge of the high multiply, 2^30.
+const HIGH_MUL_NUDGE: u64 = 1 << 30;
+/// The largest stored output byte (int8's top, offset-binary).
+const STORED_MAX: u64 = u8::MAX as u64;
+
+/// Bytes of a layer's packed weights: `groups x blocks x LANES x GROUP`.
+pub const fn packed_len(out_channels: usize, row_len: usize) -> usize {
+    out_channels.div_ceil(LANES) * row_len.div_ceil(GROUP) * LANES * GROUP
+}
+
+/// The bias and requantization of one block of [`LANES`] output channels of a layer ending in the
+/// fused ReLU (output zero point and clamp at int8's bottom): for lane `l`,
+/// `acc = sum + bias[l]`, stored output `min((max(acc, 0) multiplier[l] + R) >> S, 255)` with
+/// gemmlowp's two roundings in `R = 2^30 + 2^(30 + r)` (`2^30` alone for `r = 0`) and `S = 31 + r`,
+/// `r` the right shift. For `acc >= 0` that is exactly gemmlowp's `SaturatingRoundingDoublingHighMul`
+/// then `RoundingDivideByPOT` (floor of a floor is one floor), the zero point and the clamp; for
+/// `acc <= 0` both give the zero point. Lanes past the layer's channels have multiplier 0.
+///
+/// `rounding` and `shift` hold the even lanes first (0, 2, .., 14), then the odd ones: the order of
+/// the two halves of a 64-bit lane-wise product.
+#[repr(C, align(64))]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ChannelBlock {
+    /// int32 biases, offsets folded in.
+    pub bias: [i32; LANES],
+    /// Q31 multipliers (non-negative).
+    pub multiplier: [u32; LANES],
+    /// `R` per lane, even lanes then odd.
+    pub rounding: [u64; LANES],
+    /// `S` per lane, even lanes then odd.
+    pub shift: [u64; LANES],
+}
+
+/// Where lane `lane`'s `rounding` and `shift` are in a [`ChannelBlock`].
+const fn split_slot(lane: usize) -> usize {
+    (lane % 2) * (LANES / 2) + lane / 2
+}
+
+impl ChannelBlock {
+    /// The stored output byte of lane `lane` for `sum`, the lane's dot product of the
+    /// offset-binary inputs with the weights.
+    #[inline(always)]
+    pub fn output(&self, lane: usize, sum: i32) -> u8 {
+        let (Some(&bias), Some(&multiplier)) = (self.bias.get(lane), self.multiplier.get(lane)) else { return 0 };
+        let slot = split_slot(lane);
+        let (Some(&rounding), Some(&shift)) = (self.rounding.get(slot), self.shift.get(slot)) else { return 0 };
+        let acc = sum.wrapping_add(bias).max(0) as u64;
+        ((acc * multiplier as u64 + rounding) >> shift).min(STORED_MAX) as u8
+    }
+}
+
+/// The [`ChannelBlock`]s of a layer of `N` channels from its biases, Q31 multipliers and
+/// gemmlowp exponents (`<= 0`: a right shift of `-shift`), at compile time. Fails to compile for
+/// a negative multiplier, a left shift, or `BLOCKS` other than `N` in blocks of [`LANES`].
+pub const fn channel_blocks<const N: usize, const BLOCKS: usize>(bias: &[i32; N], multiplier: &[i32; N], shift: &[i32; N]) -> [ChannelBlock; BLOCKS] {
+    assert!(BLOCKS == N.div_ceil(LANES), "BLOCKS must be the channels in blocks of LANES");
+    let mut blocks = [ChannelBlock { bias: [0; LANES], multiplier: [0; LANES], rounding: [0; LANES], shift: [0; LANES] }; BLOCKS];
+    let mut c = 0;
+    while c < N {
+        assert!(multiplier[c] >= 0 && shift[c] <= 0, "the tiled kernel takes Q31 multipliers with a right shift");
+        let right = (-shift[c]) as u64;
+        let block = &mut blocks[c / LANES];
+        let lane = c % LANES;
+        block.bias[lane] = bias[c];
+        block.multiplier[lane] = multiplier[c] as u32;
+        block.rounding[split_slot(lane)] = HIGH_MUL_NUDGE + if right > 0 { 1 << (30 + right) } else { 0 };
+        block.shift[split_slot(lane)] = 31 + right;
+        c += 1;
+    }
+    // Padding lanes: multiplier 0 stores 0, and `S` stays a valid shift.
+    while c < BLOCKS * LANES {
+        blocks[c / LANES].shift[split_slot(c % LANES)] = 31;
+        c += 1;
+    }
+    blocks
+}
+
+/// Whether the slices hold what [`relu_rows`] reads and writes for these shapes.
+#[inline]
+fn fits(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[u8], channels: &[ChannelBlock], out: &[u8], out_channels: usize) -> bool {
+    let last_row_end = rows.checked_sub(1).and_then(|r| r.checked_mul(row_step)).and_then(|at| at.checked_add(row_len));
+    let input_fits = match last_row_end {
+        Some(end) => end <= x.len(),
+        None => rows == 0,
+    };
+    row_len > 0
+        && input_fits
+        && w.len() >= packed_len(out_channels, row_len)
+        && channels.len() >= out_channels.div_ceil(LANES)
+        && rows.checked_mul(out_channels).is_some_and(|n| n <= out.len())
+}
+
+/// Output rows `0..rows` of a fused-ReLU layer: row `r` reads inputs `x[r row_step..][..row_len]`,
+/// and its `out_channels` stored bytes go to `out[r out_channels..]`. `w` is the layer's packed
+/// weights, `channels` its [`ChannelBlock`]s. Does nothing if the slices are shorter than the
+/// shapes need (the generated module checks them at compile time).
+#[inline]
+pub fn relu_rows(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[u8], channels: &[ChannelBlock], out: &mut [u8], out_channels: usize) {
+    if !fits(x, rows, row_step, row_len, w, channels, out, out_channels) {
+        return;
+    }
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx512f", target_feature = "avx512bw", target_feature = "avx512vl", target_feature = "avx512vnni"))]
+    {
+        avx512::relu_rows(x, rows, row_step, row_len, w, channels, out, out_channels);
+        return;
+    }
+    #[cfg(all(target_arch = "x86_64", not(all(target_feature = "avx512f", target_feature = "avx512bw", target_feature = "avx512vl", target_feature = "avx512vnni"))))]
+    {
+        sse2::relu_rows(x, rows, row_step, row_len, w, channels, out, out_channels);
+        return;
+    }
+    #[allow(unreachable_code)]
+    relu_rows_portable(x, rows, row_step, row_len, w, channels, out, out_channels)
+}
+
+/// The portable twin of [`relu_rows`]' intrinsics: the same packing and arithmetic, one row and
+/// one block at a time. Does nothing if the slices are shorter than the shapes need.
+#[inline]
+pub fn relu_rows_portable(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[u8], channels: &[ChannelBlock], out: &mut [u8], out_channels: usize) {
+    if !fits(x, rows, row_step, row_len, w, channels, out, out_channels) {
+        return;
+    }
+    let group_len = out_channels.div_ceil(LANES) * LANES * GROUP;
+    for row in 0..rows {
+        let inputs = x.get(row * row_step..).and_then(|x| x.get(..row_len)).unwrap_or(&[]);
+        let outputs = out.get_mut(row * out_channels..).and_then(|o| o.get_mut(..out_channels)).unwrap_or(&mut []);
+        for (block, (outputs, channel)) in outputs.chunks_mut(LANES).zip(channels).enumerate() {
+            let mut sums = [0i32; LANES];
+            let groups = w.get(block * LANES * GROUP..).unwrap_or(&[]).chunks(group_len);
+            for (inputs, weights) in inputs.chunks(GROUP).zip(groups) {
+                for (sum, lane) in sums.iter_mut().zip(weights.chunks_exact(GROUP)) {
+                    for (&u, &w) in inputs.iter().zip(lane) {
+                        *sum = sum.wrapping_add(u as i32 * w as i8 as i32);
+                    }
+                }
+            }
+            for (lane, (y, &sum)) in outputs.iter_mut().zip(&sums).enumerate() {
+                *y = channel.output(lane, sum);
+            }
+        }
+    }
+}
+
+/// The AVX-512 VNNI kernel: `vpdpbusd` sums four `u8 x i8` products per 32-bit lane, 16 lanes (one
+/// block) per instruction; a tile of up to 4 rows x 4 blocks keeps its 16 accumulators in
+/// registers. Intrinsics because LLVM does not form `vpdpbusd` from a plain loop; `relu_rows`
+/// checks every slice before the first load.
+#[cfg(all(target_arch = "x86_64", target_feature = "avx512f", target_feature = "avx512bw", target_feature = "avx512vl", target_feature = "avx512vnni"))]
+#[allow(unsafe_code)]
+mod avx512 {
+    use core::arch::x86_64::*;
+
+    use super::{ChannelBlock, GROUP, LANES, TILE_ROWS};
+
+    /// Blocks per tile of [`TILE_ROWS`] rows: 4 x 4 sums, 4 weight registers and a broadcast input
+    /// fit the 32 vector registers.
+    const TILE_BLOCKS: usize = 4;
+    /// Blocks per tile of one row (dense layers, a convolution's last rows): more independent sums
+    /// per loaded input.
+    const ROW_BLOCKS: usize = 8;
+
+    /// [`super::relu_rows`] once its slices are checked.
+    pub(super) fn relu_rows(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[u8], channels: &[ChannelBlock], out: &mut [u8], out_channels: usize) {
+        let groups = row_len.div_ceil(GROUP);
+        let blocks = out_channels.div_ceil(LANES);
+        let shape = Shape { row_step, row_len, group_len: blocks * LANES * GROUP, out_channels };
+        let mut row = 0;
+        while row < rows {
+            let tile_rows = if rows - row >= TILE_ROWS { TILE_ROWS } else { 1 };
+            // Whether the tile's last row can read its whole last group from `x` (the inputs past
+            // the row meet zero weights); else that group is copied.
+            let padded = (row + tile_rows - 1) * row_step + groups * GROUP <= x.len();
+            let mut block = 0;
+            while block < blocks {
+                let tile_blocks = (blocks - block).min(if tile_rows == TILE_ROWS { TILE_BLOCKS } else { ROW_BLOCKS });
+                // SAFETY: `fits` checked that rows `row..row + tile_rows` of `x` and `out`, and
+                // blocks `block..block + tile_blocks` of `w` and `channels`, are in the slices, and
+                // `padded` that the rounded-up row is; the CPU has the features (this module is
+                // compiled only when the build enables them).
+                unsafe {
+                    let x = x.as_ptr().add(row * row_step);
+                    let w = w.as_ptr().add(block * LANES * GROUP);
+                    let c = channels.as_ptr().add(block);
+                    let o = out.as_mut_ptr().add(row * out_channels + block * LANES);
+                    let first = block;
+                    match (tile_rows, tile_blocks) {
+                        (TILE_ROWS, 4) => tile::<TILE_ROWS, 4>(&shape, x, padded, w, c, o, first),
+                        (TILE_ROWS, 3) => tile::<TILE_ROWS, 3>(&shape, x, padded, w, c, o, first),
+                        (TILE_ROWS, 2) => tile::<TILE_ROWS, 2>(&shape, x, padded, w, c, o, first),
+                        (TILE_ROWS, _) => tile::<TILE_ROWS, 1>(&shape, x, padded, w, c, o, first),
+                        (_, 8) => tile::<1, 8>(&shape, x, padded, w, c, o, first),
+                        (_, 7) => tile::<1, 7>(&shape, x, padded, w, c, o, first),
+                        (_, 6) => tile::<1, 6>(&shape, x, padded, w, c, o, first),
+                        (_, 5) => tile::<1, 5>(&shape, x, padded, w, c, o, first),
+                        (_, 4) => tile::<1, 4>(&shape, x, padded, w, c, o, first),
+                        (_, 3) => tile::<1, 3>(&shape, x, padded, w, c, o, first),
+                        (_, 2) => tile::<1, 2>(&shape, x, padded, w, c, o, first),
+                        (_, _) => tile::<1, 1>(&shape, x, padded, w, c, o, first),
+                    }
+                }
+                block += tile_blocks;
+            }
+            row += tile_rows;
+        }
+    }
+
+    /// A layer's shapes, as the tiles need them.
+    struct Shape {
+        row_step: usize,
+        row_len: usize,
+        /// Bytes of one group's packed weights (every block's).
+        group_len: usize,
+        out_channels: usize,
+    }
+
+    /// `ROWS` rows x `BLOCKS` blocks from `x` (row 0 of the tile), `w` and `channels` (the tile's
+    /// first block, `first_block` of the layer), stored at `out` (row 0's first channel of the
+    /// block). `padded`: every row's rounded-up last group may be read from `x`.
+    #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512vnni")]
+    unsafe fn tile<const ROWS: usize, const BLOCKS: usize>(shape: &Shape, x: *const u8, padded: bool, w: *const u8, channels: *const ChannelBlock, out: *mut u8, first_block: usize) {
+        let mut acc = [[_mm512_setzero_si512(); BLOCKS]; ROWS];
+        let tail = if padded { 0 } else { shape.row_len % GROUP };
+        let whole_groups = if padded { shape.row_len.div_ceil(GROUP) } else { shape.row_len / GROUP };
+        // One group of every row and block into `acc`.
+        macro_rules! step {
+            ($acc:expr, $group:expr) => {{
+                let group = $group;
+                let weights: [__m512i; BLOCKS] = core::array::from_fn(|b| unsafe { _mm512_loadu_si512(w.add(group * shape.group_len + b * LANES * GROUP).cast()) });
+                for (r, acc) in $acc.iter_mut().enumerate() {
+                    let inputs = _mm512_set1_epi32(unsafe { x.add(r * shape.row_step + group * GROUP).cast::<i32>().read_unaligned() });
+                    for (acc, &weights) in acc.iter_mut().zip(&weights) {
+                        *acc = _mm512_dpbusd_epi32(*acc, inputs, weights);
+                    }
+                }
+            }};
+        }
+        let mut group = 0;
+        if ROWS == 1 {
+            // A single row has one chain of sums per block: two chains (even and odd groups) hide
+            // the latency of `vpdpbusd`.
+            let mut odd = [[_mm512_setzero_si512(); BLOCKS]; ROWS];
+            while group + 2 <= whole_groups {
+                step!(acc, group);
+                step!(odd, group + 1);
+                group += 2;
+            }
+            for (acc, odd) in acc.iter_mut().zip(&odd) {
+                for (acc, &odd) in acc.iter_mut().zip(odd) {
+                    *acc = _mm512_add_epi32(*acc, odd);
+                }
+            }
+        }
+        while group < whole_groups {
+            step!(acc, group);
+            group += 1;
+        }
+        if tail > 0 {
+            // The row's last inputs, short of a group: copied, so nothing past the row is read (the
+            // packed weights are zero there).
+            let weights: [__m512i; BLOCKS] = core::array::from_fn(|b| unsafe { _mm512_loadu_si512(w.add(whole_groups * shape.group_len + b * LANES * GROUP).cast()) });
+            for (r, acc) in acc.iter_mut().enumerate() {
+                let mut group = [0u8; GROUP];
+                for (j, u) in group.iter_mut().enumerate().take(tail) {
+                    *u = unsafe { *x.add(r * shape.row_step + whole_groups * GROUP + j) };
+                }
+                let inputs = _mm512_set1_epi32(i32::from_le_bytes(group));
+                for (acc, &weights) in acc.iter_mut().zip(&weights) {
+                    *acc = _mm512_dpbusd_epi32(*acc, inputs, weights);
+                }
+            }
+        }
+        for b in 0..BLOCKS {
+            let channel = unsafe { &*channels.add(b) };
+            let bias = unsafe { _mm512_loadu_si512(channel.bias.as_ptr().cast()) };
+            let multiplier = unsafe { _mm512_loadu_si512(channel.multiplier.as_ptr().cast()) };
+            let odd_multiplier = _mm512_srli_epi64::<32>(multiplier);
+            let [even_rounding, odd_rounding, even_shift, odd_shift] =
+                [channel.rounding.as_ptr(), unsafe { channel.rounding.as_ptr().add(LANES / 2) }, channel.shift.as_ptr(), unsafe { channel.shift.as_ptr().add(LANES / 2) }]
+                    .map(|p| unsafe { _mm512_loadu_si512(p.cast()) });
+            let lanes = (shape.out_channels - (first_block + b) * LANES).min(LANES);
+            for (r, acc) in acc.iter().enumerate() {
+                let scaled = _mm512_max_epi32(_mm512_add_epi32(acc[b], bias), _mm512_setzero_si512());
+                // Lanes 0, 2, .. multiply in the low halves of the 64-bit lanes, 1, 3, .. in the high.
+                let even = _mm512_srlv_epi64(_mm512_add_epi64(_mm512_mul_epu32(scaled, multiplier), even_rounding), even_shift);
+                let odd = _mm512_srlv_epi64(_mm512_add_epi64(_mm512_mul_epu32(_mm512_srli_epi64::<32>(scaled), odd_multiplier), odd_rounding), odd_shift);
+                // Both are below 2^32 (a product below 2^62, shifted by 31 or more).
+                let stored = _mm512_cvtusepi32_epi8(_mm512_or_si512(even, _mm512_slli_epi64::<32>(odd)));
+                let at = unsafe { out.add(r * shape.out_channels + b * LANES) };
+                // The layer's lanes only: a block past the channels stores nothing beyond them.
+                let mask: __mmask16 = if lanes == LANES { !0 } else { (1 << lanes) - 1 };
+                unsafe { _mm_mask_storeu_epi8(at.cast(), mask, stored) };
+            }
+        }
+    }
+}
+
+/// The SSE2 kernel, for x86-64 builds without AVX-512 VNNI (SSE2 is part of x86-64's baseline):
+/// `pmaddwd` multiplies 8 pairs of i16 and sums each pair into a 32-bit lane, so a block's weights
+/// are widened to i16 as they are loaded and each lane gathers two partial sums per group, added
+/// pairwise at the end of the row; the requantization is [`ChannelBlock::output`] per value (SSE2
+/// has no per-lane 64-bit shift). Intrinsics because LLVM turns the portable twin's byte loops into
+/// far slower code on SSE2 alone; `relu_rows` checks every slice before the first load.
+#[cfg(all(target_arch = "x86_64", not(all(target_feature = "avx512f", target_feature = "avx512bw", target_feature = "avx512vl", target_feature = "avx512vnni"))))]
+#[allow(unsafe_code)]
+mod sse2 {
+    use core::arch::x86_64::*;
+
+    use super::{ChannelBlock, GROUP, LANES};
+
+    /// [`super::relu_rows`] once its slices are checked.
+    pub(super) fn relu_rows(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[u8], channels: &[ChannelBlock], out: &mut [u8], out_channels: usize) {
+        // SAFETY: every x86-64 CPU has SSE2.
+        unsafe { rows_sse2(x, rows, row_step, row_len, w, channels, out, out_channels) }
+    }
+
+    #[target_feature(enable = "sse2")]
+    fn rows_sse2(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[u8], channels: &[ChannelBlock], out: &mut [u8], out_channels: usize) {
+        let groups = row_len.div_ceil(GROUP);
+        let blocks = out_channels.div_ceil(LANES);
+        let group_len = blocks * LANES * GROUP;
+        let inputs = |row: usize| {
+            let start = row * row_step;
+            // Whether the row's rounded-up last group may be read from `x` (the inputs past the row
+            // meet zero weights); else that group is copied.
+            let padded = start + groups * GROUP <= x.len();
+            let whole = if padded { groups } else { row_len / GROUP };
+            let mut tail = [0u8; GROUP];
+            for (t, &u) in tail.iter_mut().zip(x.get(start + whole * GROUP..start + row_len).unwrap_or(&[])) {
+                *t = u;
+            }
+            Inputs { x, start, whole, tail }
+        };
+        let mut row = 0;
+        while row < rows {
+            // Rows in pairs: each widened weight vector feeds both.
+            let pair = rows - row >= 2;
+            let tile = [inputs(row), inputs(row + 1)];
+            for (block, channel) in channels.iter().enumerate().take(blocks) {
+                // Only the quads of lanes the layer has (a narrow last block skips the rest).
+                let quads = (out_channels - block * LANES).min(LANES).div_ceil(4);
+                let mut sums = [[_mm_setzero_si128(); LANES / 4]; 2];
+                let mut first = 0;
+                while first < quads {
+                    let weights = Weights { w, group_len, groups, at: block * LANES * GROUP + first * 16 };
+                    // Two quads of two rows, or up to four quads of one: 8 or 16 partial sums.
+                    let (rows_done, step) = match (pair, quads - first) {
+                        (true, 1) => (pair_sums::<1>(&tile, &weights, &mut sums, first), 1),
+                        (true, _) => (pair_sums::<2>(&tile, &weights, &mut sums, first), 2),
+                        (false, 1) => (row_sums::<1>(&tile[0], &weights, &mut sums[0], first), 1),
+                        (false, 2) => (row_sums::<2>(&tile[0], &weights, &mut sums[0], first), 2),
+                        (false, 3) => (row_sums::<3>(&tile[0], &weights, &mut sums[0], first), 3),
+                        (false, _) => (row_sums::<4>(&tile[0], &weights, &mut sums[0], first), 4),
+                    };
+                    debug_assert_eq!(rows_done, if pair { 2 } else { 1 });
+                    first += step;
+                }
+                for (r, sums) in sums.iter().enumerate().take(if pair { 2 } else { 1 }) {
+                    let quads: [__m128i; LANES / 4] = core::array::from_fn(|q| requantize(sums[q], channel, q));
+                    // Saturating packs: i32 -> i16 (the values are non-negative), then i16 -> u8 up to 255.
+                    let stored = _mm_packus_epi16(_mm_packs_epi32(quads[0], quads[1]), _mm_packs_epi32(quads[2], quads[3]));
+                    let mut bytes = [0u8; LANES];
+                    // SAFETY: 16 bytes into a 16-byte array.
+                    unsafe { _mm_storeu_si128(bytes.as_mut_ptr().cast(), stored) };
+                    let at = (row + r) * out_channels;
+                    let outputs = out.get_mut(at + block * LANES..at + out_channels).unwrap_or(&mut []);
+                    for (y, &byte) in outputs.iter_mut().zip(&bytes) {
+                        *y = byte;
+                    }
+                }
+            }
+            row += if pair { 2 } else { 1 };
+        }
+    }
+
+    /// One row's inputs: groups from `x[start..]`, the first `whole` read from `x`, the rest (at
+    /// most one) from `tail`.
+    struct Inputs<'a> {
+        x: &'a [u8],
+        start: usize,
+        whole: usize,
+        tail: [u8; GROUP],
+    }
+
+    impl Inputs<'_> {
+        /// Group `group`'s 4 inputs as i16, twice: one pair of lanes' taps per `pmaddwd`.
+        #[target_feature(enable = "sse2")]
+        fn group(&self, group: usize) -> __m128i {
+            let bytes = if group < self.whole {
+                // SAFETY: `fits` (and `padded` for the last group) put these 4 bytes in `x`.
+                unsafe { self.x.as_ptr().add(self.start + group * GROUP).cast::<i32>().read_unaligned() }
+            } else {
+                i32::from_le_bytes(self.tail)
+            };
+            let words = _mm_unpacklo_epi8(_mm_cvtsi32_si128(bytes), _mm_setzero_si128());
+            _mm_unpacklo_epi64(words, words)
+        }
+    }
+
+    /// Packed weights of some quads of lanes of one block: from byte `at` of every group of
+    /// `group_len` bytes of `w`, `groups` groups.
+    struct Weights<'a> {
+        w: &'a [u8],
+        group_len: usize,
+        groups: usize,
+        at: usize,
+    }
+
+    impl Weights<'_> {
+        /// Quad `quad`'s weights of group `group` widened to i16: lanes 0 and 1, then 2 and 3.
+        #[target_feature(enable = "sse2")]
+        fn widened(&self, group: usize, quad: usize) -> [__m128i; 2] {
+            // SAFETY: `fits` checked `w` holds every group of every block.
+            let bytes = unsafe { _mm_loadu_si128(self.w.as_ptr().add(group * self.group_len + self.at + quad * 16).cast()) };
+            // Sign-extend: each byte doubled into a word, shifted back arithmetically.
+            [_mm_srai_epi16::<8>(_mm_unpacklo_epi8(bytes, bytes)), _mm_srai_epi16::<8>(_mm_unpackhi_epi8(bytes, bytes))]
+        }
+    }
+
+    /// Two partial sums per lane (a pair of taps each) added into one sum per lane.
+    #[target_feature(enable = "sse2")]
+    fn fold(partial: [__m128i; 2]) -> __m128i {
+        let (a, b) = (_mm_castsi128_ps(partial[0]), _mm_castsi128_ps(partial[1]));
+        let even = _mm_castps_si128(_mm_shuffle_ps::<0b10_00_10_00>(a, b));
+        let odd = _mm_castps_si128(_mm_shuffle_ps::<0b11_01_11_01>(a, b));
+        _mm_add_epi32(even, odd)
+    }
+
+    /// Quads `first..first + QUADS` of one row into `sums`; returns the rows done (1).
+    #[target_feature(enable = "sse2")]
+    fn row_sums<const QUADS: usize>(inputs: &Inputs, weights: &Weights, sums: &mut [__m128i; LANES / 4], first: usize) -> usize {
+        let mut partial = [[_mm_setzero_si128(); 2]; QUADS];
+        for group in 0..weights.groups {
+            let x = inputs.group(group);
+            for (quad, partial) in partial.iter_mut().enumerate() {
+                let [low, high] = weights.widened(group, quad);
+                partial[0] = _mm_add_epi32(partial[0], _mm_madd_epi16(low, x));
+                partial[1] = _mm_add_epi32(partial[1], _mm_madd_epi16(high, x));
+            }
+        }
+        for (sum, partial) in sums.iter_mut().skip(first).zip(partial) {
+            *sum = fold(partial);
+        }
+        1
+    }
+
+    /// Quads `first..first + QUADS` of two rows into `sums`; returns the rows done (2).
+    #[target_feature(enable = "sse2")]
+    fn pair_sums<const QUADS: usize>(inputs: &[Inputs; 2], weights: &Weights, sums: &mut [[__m128i; LANES / 4]; 2], first: usize) -> usize {
+        let mut partial = [[[_mm_setzero_si128(); 2]; QUADS]; 2];
+        for group in 0..weights.groups {
+            let x = [inputs[0].group(group), inputs[1].group(group)];
+            for quad in 0..QUADS {
+                let [low, high] = weights.widened(group, quad);
+                for (partial, &x) in partial.iter_mut().zip(&x) {
+                    partial[quad][0] = _mm_add_epi32(partial[quad][0], _mm_madd_epi16(low, x));
+                    partial[quad][1] = _mm_add_epi32(partial[quad][1], _mm_madd_epi16(high, x));
+                }
+            }
+        }
+        for (sums, partial) in sums.iter_mut().zip(partial) {
+            for (sum, partial) in sums.iter_mut().skip(first).zip(partial) {
+                *sum = fold(partial);
+            }
+        }
+        2
+    }
+
+    /// Lanes `4 quad..4 quad + 4` of `channel` for their sums: [`ChannelBlock::output`] in
+    /// 64-bit halves (`pmuludq`), each half's own shift applied by a shift of both and a pick of
+    /// one (SSE2 shifts every 64-bit lane by the same count).
+    #[target_feature(enable = "sse2")]
+    fn requantize(sums: __m128i, channel: &ChannelBlock, quad: usize) -> __m128i {
+        let load = |values: &[u64], at: usize| match values.get(at..at + 2) {
+            // SAFETY: two u64 are 16 bytes.
+            Some(pair) => unsafe { _mm_loadu_si128(pair.as_ptr().cast()) },
+            None => _mm_setzero_si128(),
+        };
+        let load32 = |values: &[i32]| match values.get(4 * quad..4 * quad + 4) {
+            // SAFETY: four i32 are 16 bytes.
+            Some(quad) => unsafe { _mm_loadu_si128(quad.as_ptr().cast()) },
+            None => _mm_setzero_si128(),
+        };
+        let multiplier: [i32; LANES] = channel.multiplier.map(|m| m as i32);
+        let acc = _mm_add_epi32(sums, load32(&channel.bias));
+        // max(acc, 0): clear the lanes whose sign bit is set.
+        let acc = _mm_andnot_si128(_mm_srai_epi32::<31>(acc), acc);
+        let multiplier = load32(&multiplier);
+        // Lanes 4q and 4q + 2 sit in the even half of `rounding` and `shift`, 4q + 1 and 4q + 3 in the odd.
+        let (even_at, odd_at) = (2 * quad, LANES / 2 + 2 * quad);
+        let even = _mm_add_epi64(_mm_mul_epu32(acc, multiplier), load(&channel.rounding, even_at));
+        let odd = _mm_add_epi64(_mm_mul_epu32(_mm_srli_epi64::<32>(acc), _mm_srli_epi64::<32>(multiplier)), load(&channel.rounding, odd_at));
+        let shift_each = |product: __m128i, shifts: __m128i| {
+            let low = _mm_srl_epi64(product, shifts);
+            let high = _mm_srl_epi64(product, _mm_unpackhi_epi64(shifts, shifts));
+            _mm_castpd_si128(_mm_move_sd(_mm_castsi128_pd(high), _mm_castsi128_pd(low)))
+        };
+        let even = shift_each(even, load(&channel.shift, even_at));
+        let odd = shift_each(odd, load(&channel.shift, odd_at));
+        // Both below 2^32: odd lanes into the high halves.
+        _mm_or_si128(even, _mm_slli_epi64::<32>(odd))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use std::{vec, vec::Vec};
+
+    use super::*;
+
+    /// gemmlowp's requantization in 64-bit arithmetic, zero point and clamp -128, stored
+    /// offset-binary (independent of the kernel's single-rounding form).
+    fn gemmlowp_relu_byte(acc: i32, multiplier: i32, shift: i32) -> u8 {
+        let product = acc as i64 * multiplier as i64;
+        let nudge = if product >= 0 { 1 << 30 } else { 1 - (1 << 30) };
+        let high = ((product + nudge) / (1i64 << 31)) as i32;
+        let exponent = -shift;
+        let mask = ((1i64 << exponent) - 1) as i32;
+        let remainder = high & mask;
+        let threshold = (mask >> 1) + (high < 0) as i32;
+        let divided = (high >> exponent) + (remainder > threshold) as i32;
+        ((divided - 128).clamp(-128, 127) + 128) as u8
+    }
+
+    #[test]
+    fn channel_blocks_requantize_as_gemmlowp_does() {
+        let multipliers = [1 << 30, 1_217_782_230, 1_574_846_217, 2_134_395_628, i32::MAX, 0, 1, 1_073_741_823];
+        for (i, &multiplier) in multipliers.iter().enumerate() {
+            for shift in -20..=0 {
+                let bias = [-777 + i as i32; 1];
+                let block = channel_blocks::<1, 1>(&bias, &[multiplier], &[shift]);
+                let mut acc = -70_000i32;
+                while acc < i32::MAX - 2_000_000 {
+                    let want = gemmlowp_relu_byte(acc, multiplier, shift);
+                    assert_eq!(block[0].output(0, acc - bias[0]), want, "acc {acc}, M {multiplier}, shift {shift}");
+                    acc = acc.saturating_add(if acc.unsigned_abs() < 20_000 { 1 } else { (acc.unsigned_abs() / 1000) as i32 + 7 });
+                }
+            }
+        }
+    }
+
+    /// The textbook loops: `w[c][t]` unpacked, plain i32 dot products, the independent gemmlowp.
+    fn reference(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[i8], bias: &[i32], m: &[i32], shift: &[i32]) -> Vec<u8> {
+        let mut out = Vec::new();
+        for r in 0..rows {
+            for c in 0..bias.len() {
+                let dot: i32 = (0..row_len).map(|t| x[r * row_step + t] as i32 * w[c * row_len + t] as i32).sum();
+                out.push(gemmlowp_relu_byte(dot + bias[c], m[c], shift[c]));
+            }
+        }
+        out
+    }
+
+    fn pack(w: &[i8], out_channels: usize, row_len: usize) -> Vec<u8> {
+        let blocks = out_channels.div_ceil(LANES);
+        let mut packed = vec![0u8; packed_len(out_channels, row_len)];
+        for c in 0..out_channels {
+            for t in 0..row_len {
+                packed[((t / GROUP * blocks + c / LANES) * LANES + c % LANES) * GROUP + t % GROUP] = w[c * row_len + t] as u8;
+            }
+        }
+        packed
+    }
+
+    /// Checks the kernel and its twin on one shape; returns the outputs.
+    fn check<const N: usize, const BLOCKS: usize>(rows: usize, row_step: usize, row_len: usize) -> Vec<u8> {
+        let x: Vec<u8> = (0..rows * row_step + row_len).map(|i| (i as u32).wrapping_mul(2_654_435_761).rotate_right(13) as u8).collect();
+        let w: Vec<i8> = (0..N * row_len).map(|i| (i as u32).wrapping_mul(40_503).rotate_right(7) as u8 as i8).collect();
+        let bias: [i32; N] = core::array::from_fn(|c| -120_000 + 9_000 * (c % 30) as i32);
+        let m: [i32; N] = core::array::from_fn(|c| 1_100_000_000 + 31_000_000 * (c % 30) as i32);
+        let shift: [i32; N] = core::array::from_fn(|c| -((c % 4) as i32) - 6);
+        let blocks = channel_blocks::<N, BLOCKS>(&bias, &m, &shift);
+        let packed = pack(&w, N, row_len);
+        let want = reference(&x, rows, row_step, row_len, &w, &bias, &m, &shift);
+        // One byte past the rows: the kernel leaves it alone.
+        let mut got = vec![0xA5u8; rows * N + 1];
+        relu_rows(&x, rows, row_step, row_len, &packed, &blocks, &mut got, N);
+        assert_eq!(got[..rows * N], want[..], "{N} channels, {rows} rows of {row_len}");
+        assert_eq!(got[rows * N], 0xA5, "the byte after the rows");
+        let mut twin = vec![0xA5u8; rows * N + 1];
+        relu_rows_portable(&x, rows, row_step, row_len, &packed, &blocks, &mut twin, N);
+        assert_eq!(twin, got, "{N} channels, {rows} rows of {row_len}: the twin");
+        want
+    }
+
+    #[test]
+    fn tiled_rows_are_the_textbook_loops() {
+        let mut outputs = Vec::new();
+        for (rows, row_step, row_len) in [(1, 10, 10), (4, 4, 10), (5, 96, 192), (9, 36, 144), (3, 1, 1), (7, 3, 3), (1, 1081, 1081)] {
+            outputs.extend(check::<24, 2>(rows, row_step, row_len));
+            outputs.extend(check::<36, 3>(rows, row_step, row_len));
+            outputs.extend(check::<64, 4>(rows, row_step, row_len));
+            outputs.extend(check::<100, 7>(rows, row_step, row_len));
+            outputs.extend(check::<10, 1>(rows, row_step, row_len));
+        }
+        let between = outputs.iter().filter(|&&v| v > 0 && v < 255).count();
+        assert!(outputs.contains(&0) && outputs.contains(&255) && between > 100, "both ReLU ends and {between} values between");
+    }
+
+    #[test]
+    fn short_slices_are_left_alone() {
+        let blocks = channel_blocks::<16, 1>(&[0; 16], &[1 << 30; 16], &[0; 16]);
+        let w = [1u8; packed_len(16, 8)];
+        let mut out = [7u8; 32];
+        relu_rows(&[200; 11], 2, 4, 8, &w, &blocks, &mut out, 16);
+        assert_eq!(out, [7; 32], "x holds rows 0..2 only up to 11 bytes, row 1 needs 12");
+        relu_rows(&[200; 12], 2, 4, 8, &w[1..], &blocks, &mut out, 16);
+        assert_eq!(out, [7; 32], "one weight byte short");
+        relu_rows(&[200; 12], 2, 4, 8, &w, &blocks, &mut out[..31], 16);
+        assert_eq!(out, [7; 32], "one output byte short");
+        relu_rows(&[200; 12], 2, 4, 8, &w, &blocks, &mut out, 16);
+        assert_ne!(out, [7; 32]);
+    }
+}

@@ -1,0 +1,117 @@
+//! The tiled int8 modules (`<name>_int8_tiled`, the host and Jetson shape) in the builds the
+//! workspace's own test build does not make: x86-64 with AVX-512 VNNI (the kernel's intrinsics),
+//! and aarch64, cross-built twice (the baseline every Jetson runs, and `+dotprod`) and run under
+//! `qemu-aarch64`. Each build of `bench/native` runs every tiled module on every recorded scan
+//! (`--check`), and its int8 outputs must be the bytes the workspace's portable `<name>_int8`
+//! module gives in this process (which tests/int8.rs checks against the reference interpreter and
+//! tests/prequantized.rs against LiteRT and TFLM).
+//!
+//! Needs a CPU with AVX-512 VNNI, the `aarch64-unknown-linux-musl` target, `gcc-aarch64-linux-gnu`
+//! and `qemu-user` (`.ci/run` installs the last three). A target test: `cargo test --workspace
+//! --test native_kernels`.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use tinylidar::{models, CompiledInt8Model};
+
+/// The AVX-512 features the tiled kernel's intrinsics need (`/proc/cpuinfo` names).
+const AVX512_FLAGS: [&str; 4] = ["avx512f", "avx512bw", "avx512vl", "avx512_vnni"];
+const AARCH64: &str = "aarch64-unknown-linux-musl";
+
+fn work_dir() -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join("native-kernels")
+}
+
+/// Writes every tiled model's quantized recorded scans to `dir/<name>.i8` and returns the portable
+/// module's outputs on them, per model.
+fn inputs_and_expected(dir: &Path) -> Vec<(&'static CompiledInt8Model, Vec<u8>)> {
+    std::fs::create_dir_all(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+    models::TILED_MODELS
+        .iter()
+        .map(|tiled| {
+            let portable = CompiledInt8Model::named(tiled.name).expect("the portable module of the same model");
+            let scans = common::scans_for_model(portable.onnx.as_ref());
+            assert!(scans.len() >= 400, "{}: only {} recorded scans", tiled.name, scans.len());
+            let quantized: Vec<Vec<i8>> = scans.iter().map(|scan| scan.iter().map(|&x| (portable.quantize_input)(x)).collect()).collect();
+            let bytes: Vec<u8> = quantized.iter().flatten().map(|&q| q as u8).collect();
+            std::fs::write(dir.join(format!("{}.i8", tiled.name)), bytes).expect("writing the inputs");
+            let expected = quantized.iter().flat_map(|scan| portable.run_quantized(scan)).map(|q| q as u8).collect();
+            (tiled, expected)
+        })
+        .collect()
+}
+
+/// Builds `bench/native` in release for `target` (the host if `None`) with `rustflags`, in a
+/// target dir of its own, and returns the binary.
+fn build(name: &str, target: Option<&str>, rustflags: &str) -> PathBuf {
+    let target_dir = work_dir().join(format!("build-{name}"));
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut command = Command::new(cargo);
+    command
+        .args(["build", "--release", "--quiet", "--manifest-path"])
+        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("bench/native/Cargo.toml"))
+        .arg("--target-dir")
+        .arg(&target_dir)
+        .env("RUSTFLAGS", rustflags)
+        .env_remove("CARGO_ENCODED_RUSTFLAGS");
+    if let Some(target) = target {
+        command.args(["--target", target]).env("CARGO_TARGET_AARCH64_UNKNOWN_LINUX_MUSL_LINKER", "aarch64-linux-gnu-gcc");
+    }
+    let output = command.output().expect("running cargo");
+    let hint = if target.is_some() { " (needs `rustup target add aarch64-unknown-linux-musl` and gcc-aarch64-linux-gnu; .ci/run installs both)" } else { "" };
+    assert!(output.status.success(), "building bench/native ({name}) failed{hint}:\n{}", String::from_utf8_lossy(&output.stderr));
+    let triple_dir = target.map_or(target_dir.join("release"), |t| target_dir.join(t).join("release"));
+    triple_dir.join("tinylidar-native-bench")
+}
+
+/// Runs the `--check` of `binary` (under `runner`, if any) in `dir` and compares every model's
+/// outputs with `expected`; returns the kernel the build reports.
+fn check(name: &str, runner: &[&str], binary: &Path, dir: &Path, expected: &[(&CompiledInt8Model, Vec<u8>)], arch: &str) -> String {
+    let mut command = match runner.split_first() {
+        Some((program, args)) => {
+            let mut c = Command::new(program);
+            c.args(args).arg(binary);
+            c
+        }
+        None => Command::new(binary),
+    };
+    let output = command.arg("--check").arg(dir).output().unwrap_or_else(|e| panic!("running {name} ({runner:?}): {e}"));
+    let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
+    assert!(output.status.success(), "{name}: --check failed:\n{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
+    assert!(stdout.starts_with(&format!("{} tiled modules run", expected.len())), "{name}: {stdout}");
+    for (model, want) in expected {
+        let file = dir.join(format!("{}.{arch}.out", model.name));
+        let got = std::fs::read(&file).unwrap_or_else(|e| panic!("{name}: {}: {e}", file.display()));
+        assert_eq!(got.len(), want.len(), "{name}, {}: output length", model.name);
+        let differing = got.chunks(model.output_len).zip(want.chunks(model.output_len)).filter(|(g, w)| g != w).count();
+        assert_eq!(differing, 0, "{name}, {}: {differing} of {} scans differ from the portable module", model.name, want.len() / model.output_len);
+        println!("{name:<18} {:<22} {} scans bit-identical", model.name, want.len() / model.output_len);
+    }
+    stdout.trim().rsplit(' ').next().unwrap_or_default().to_string()
+}
+
+#[test]
+fn avx512_vnni_build_of_the_tiled_modules_is_bit_identical_on_every_recorded_scan() {
+    let flags = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let flags: Vec<&str> = flags.lines().find(|l| l.starts_with("flags")).unwrap_or_default().split_whitespace().collect();
+    let missing: Vec<&str> = AVX512_FLAGS.into_iter().filter(|f| !flags.contains(f)).collect();
+    assert!(missing.is_empty(), "this CPU lacks {missing:?}: the AVX-512 VNNI kernel cannot be checked here (run on such a CPU)");
+    let dir = work_dir().join("avx512");
+    let expected = inputs_and_expected(&dir);
+    let binary = build("avx512", None, "-C target-feature=+avx512f,+avx512bw,+avx512vl,+avx512vnni");
+    assert_eq!(check("x86-64 avx512-vnni", &[], &binary, &dir, &expected, "x86_64"), "avx512-vnni", "the build must run the intrinsics");
+}
+
+#[test]
+fn aarch64_builds_of_the_tiled_modules_are_bit_identical_under_qemu_on_every_recorded_scan() {
+    for (name, rustflags, cpu) in [("aarch64", "", "cortex-a57"), ("aarch64-dotprod", "-C target-feature=+dotprod", "max")] {
+        let dir = work_dir().join(name);
+        let expected = inputs_and_expected(&dir);
+        let binary = build(name, Some(AARCH64), rustflags);
+        let kernel = check(name, &["qemu-aarch64", "-cpu", cpu], &binary, &dir, &expected, "aarch64");
+        assert_eq!(kernel, "portable", "{name}");
+    }
+}
