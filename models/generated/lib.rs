@@ -67,6 +67,9 @@ pub struct CompiledInt8Model {
     pub quantize_input: fn(f32) -> i8,
     /// Wall time of `rounds` passes of the generated f32 `predict` over `scans`, one scratch.
     pub time: fn(scans: &[Vec<f32>], rounds: usize) -> std::time::Duration,
+    /// Wall time of `rounds` passes of the generated `predict_quantized` (int8 in, raw int8 out:
+    /// what an interpreter's invoke does) over `scans`, one scratch.
+    pub time_quantized: fn(scans: &[Vec<i8>], rounds: usize) -> std::time::Duration,
 }
 
 impl CompiledInt8Model {
@@ -130,6 +133,24 @@ macro_rules! time_predict {
     };
 }
 
+/// Wall time of `rounds` passes of `$m::predict_quantized` over `$scans`, one reused scratch.
+macro_rules! time_predict_quantized {
+    ($m:ident) => {
+        |scans, rounds| {
+            let scans: Vec<&[i8; $m::INPUT_LEN]> =
+                scans.iter().map(|s| s.as_slice().try_into().expect("scan length is INPUT_LEN")).collect();
+            let mut scratch = Box::new($m::Scratch::new());
+            let start = std::time::Instant::now();
+            for _ in 0..rounds {
+                for scan in &scans {
+                    std::hint::black_box($m::predict_quantized(std::hint::black_box(scan), &mut scratch));
+                }
+            }
+            start.elapsed()
+        }
+    };
+}
+
 /// Calls `$m::$function` on a slice input with a fresh boxed scratch (the int8 L scratch is too
 /// large for a test thread's stack in some configurations).
 macro_rules! call_with_scratch {
@@ -171,6 +192,7 @@ macro_rules! int8 {
             predict_quantized: call_with_scratch!($m::predict_quantized, i8),
             quantize_input: $m::quantize_input,
             time: time_predict!($m),
+            time_quantized: time_predict_quantized!($m),
         }
     };
 }

@@ -12,19 +12,21 @@
 //! engine; the best round is reported (the least disturbed by other work on a shared machine).
 //! Everything runs on one thread.
 //!
-//! Two builds of the same generated modules: this binary is built without `target-cpu` (baseline
-//! x86-64: SSE2 only), so its "base" columns are what a portable build gets. The "cpu" columns come
-//! from `bench/native` (a small crate that links the same committed modules), which this bench
-//! builds with `RUSTFLAGS="-C target-cpu=native"` in its own target dir (`target/bench-native`; the
-//! first run compiles it, about a minute) and runs on the same scans, written to files there. One
-//! workspace build has one set of flags, hence the second crate rather than a second profile.
+//! Our modules run in `bench/native` (a small crate that links the same committed modules), built
+//! twice: without `target-cpu` (baseline x86-64: SSE2 only, the "base" columns, what a portable
+//! build gets) and with `RUSTFLAGS="-C target-cpu=native"` (the "cpu" columns), each in its own
+//! target dir under `target/bench-native` (the first run compiles them, a minute or two), on the
+//! same scans, written to files there. One workspace build has one set of flags, hence the second
+//! crate rather than a second profile; and timing our modules in a small process of their own
+//! keeps them clear of this process's heap (tract's and the recordings'): timed in here, the same
+//! baseline code measured up to twice as slow, depending on where its buffers landed.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 use std::time::{Duration, Instant};
 
 use clap::Parser;
-use tinylidar::{CompiledInt8Model, CompiledModel};
+use tinylidar::CompiledModel;
 use tinylidar_compile::check::{model_inputs, TractReference};
 use tinylidar_compile::import::import_path;
 
@@ -42,7 +44,7 @@ struct Args {
     /// Python with ai-edge-litert for the LiteRT timing (default: $TINYLIDAR_PYTHON or /opt/tlvenv/bin/python).
     #[arg(long)]
     python: Option<PathBuf>,
-    /// Skip the host-CPU build of the modules (no second cargo build).
+    /// Skip the host-CPU build of the modules (one cargo build fewer).
     #[arg(long)]
     no_native: bool,
 }
@@ -66,12 +68,15 @@ struct Native {
     int8: f64,
     tiled: f64,
     fp32: f64,
+    /// The tiled module's `predict_quantized`: int8 in the input already, like LiteRT's invoke.
+    tiled_quantized: f64,
 }
 
-/// int8 (portable and tiled) and fp32 microseconds per model from `bench/native` built for this CPU.
-fn native(models: &[(&str, Vec<Vec<f32>>)], rounds: usize) -> Result<std::collections::HashMap<String, Native>, String> {
-    let target_dir = root().join("target/bench-native");
-    let scans_dir = target_dir.join("scans");
+/// int8 (portable and tiled) and fp32 microseconds per model from `bench/native` built with
+/// `rustflags` in `target/bench-native/<build>`.
+fn native(models: &[(&str, Vec<Vec<f32>>)], rounds: usize, build: &str, rustflags: &str) -> Result<std::collections::HashMap<String, Native>, String> {
+    let target_dir = root().join("target/bench-native").join(build);
+    let scans_dir = root().join("target/bench-native/scans");
     std::fs::create_dir_all(&scans_dir).map_err(|e| format!("{}: {e}", scans_dir.display()))?;
     for (name, scans) in models {
         let bytes: Vec<u8> = scans.iter().flatten().flat_map(|v| v.to_le_bytes()).collect();
@@ -87,18 +92,18 @@ fn native(models: &[(&str, Vec<Vec<f32>>)], rounds: usize) -> Result<std::collec
         .arg("--")
         .arg(&scans_dir)
         .arg(rounds.to_string())
-        .env("RUSTFLAGS", "-C target-cpu=native")
+        .env("RUSTFLAGS", rustflags)
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         .output()
         .map_err(|e| format!("cargo: {e} (pass --no-native)"))?;
     if !output.status.success() {
-        return Err(format!("bench/native failed: {}", String::from_utf8_lossy(&output.stderr).trim()));
+        return Err(format!("bench/native ({build}) failed: {}", String::from_utf8_lossy(&output.stderr).trim()));
     }
     let text = String::from_utf8_lossy(&output.stdout);
     text.lines()
         .map(|line| match line.split_whitespace().collect::<Vec<_>>().as_slice() {
-            [name, int8, tiled, fp32] => match (int8.parse(), tiled.parse(), fp32.parse()) {
-                (Ok(int8), Ok(tiled), Ok(fp32)) => Ok((name.to_string(), Native { int8, tiled, fp32 })),
+            [name, int8, tiled, fp32, quantized] => match (int8.parse(), tiled.parse(), fp32.parse(), quantized.parse()) {
+                (Ok(int8), Ok(tiled), Ok(fp32), Ok(tiled_quantized)) => Ok((name.to_string(), Native { int8, tiled, fp32, tiled_quantized })),
                 _ => Err(format!("bench/native: unreadable line {line:?}")),
             },
             _ => Err(format!("bench/native: unreadable line {line:?}")),
@@ -152,78 +157,67 @@ fn run(args: Args) -> Result<(), String> {
         let graph = import_path(fp32.onnx.as_ref()).map_err(|e| e.to_string())?;
         inputs.push((name, model_inputs(&recording, &graph.metadata).map_err(|e| e.to_string())?));
     }
+    eprintln!("building and timing bench/native for baseline x86-64 ...");
+    let base = native(&inputs, args.rounds, "base", "")?;
     let native = if args.no_native {
         None
     } else {
         eprintln!("building and timing bench/native with -C target-cpu=native ...");
-        Some(native(&inputs, args.rounds)?)
+        Some(native(&inputs, args.rounds, "cpu", "-C target-cpu=native")?)
     };
     println!("CPU: {}", cpu_description());
     println!(
-        "one inference, microseconds (best of {} passes over {} recorded scans, one thread); base = this binary (x86-64 baseline), cpu = bench/native (-C target-cpu=native)",
+        "one inference, microseconds (best of {} passes over {} recorded scans, one thread); base = bench/native for x86-64 baseline, cpu = bench/native -C target-cpu=native",
         args.rounds,
         recording.scans.len()
     );
-    println!("i8 = the portable int8 module (<name>_int8), tiled = the tiled one (<name>_int8_tiled, the host and Jetson shape); same bits");
+    println!("i8 = the portable int8 module (<name>_int8), tiled = the tiled one (<name>_int8_tiled, the host and Jetson shape), same bits; f32 in, quantize, run, dequantize");
+    println!("tiled cpu q = the tiled module's predict_quantized (int8 already in the input, like LiteRT's invoke)");
     println!(
-        "{:<15} {:>9} {:>8} {:>8} {:>8} {:>10} {:>9} {:>9} {:>11} {:>12} {:>13} {:>14}",
-        "model", "tract f32", "f32 base", "f32 cpu", "i8 base", "tiled base", "tiled cpu", "LiteRT i8", "tract/f32cpu", "tract/tiledb", "LiteRT/tiledc", "LiteRT/tiledb"
+        "{:<15} {:>9} {:>8} {:>8} {:>8} {:>8} {:>10} {:>9} {:>11} {:>9} {:>12} {:>12} {:>13} {:>14}",
+        "model", "tract f32", "f32 base", "f32 cpu", "i8 base", "i8 cpu", "tiled base", "tiled cpu", "tiled cpu q", "LiteRT i8", "tract/f32cpu", "tract/tiledb", "LiteRT/tiledc", "LiteRT/tiledcq"
     );
     for name in PAPER_MODELS {
         let fp32 = CompiledModel::named(name).ok_or(format!("{name} is not compiled into this binary"))?;
-        let int8 = CompiledInt8Model::named(name).ok_or(format!("{name} int8 is not compiled into this binary"))?;
-        let tiled = tinylidar::models::TILED_MODELS.iter().find(|m| m.name == name).ok_or(format!("{name} tiled int8 is not compiled into this binary"))?;
         let graph = import_path(fp32.onnx.as_ref()).map_err(|e| e.to_string())?;
         let scans = &inputs.iter().find(|(n, _)| *n == name).ok_or("invariant: every model's inputs were made")?.1;
         let tract = TractReference::load(fp32.onnx.as_ref(), &graph.source.input_shape).map_err(|e| e.to_string())?;
         let n = scans.len();
-        // Warm up every engine once (page in weights, let tract settle its plan).
+        // Warm up (page in weights, let tract settle its plan).
         for (i, scan) in scans.iter().enumerate().take(20) {
             tract.run(i, scan).map_err(|e| e.to_string())?;
         }
-        (fp32.time)(scans, 1);
-        (int8.time)(scans, 1);
-        (tiled.time)(scans, 1);
-        let mut tract_us = f64::INFINITY;
-        let mut ours_us = f64::INFINITY;
-        let mut int8_us = f64::INFINITY;
-        let mut tiled_us = f64::INFINITY;
-        for _ in 0..args.rounds.max(1) {
-            tract_us = tract_us.min(best(1, n, || {
-                let start = Instant::now();
-                for (i, scan) in scans.iter().enumerate() {
-                    std::hint::black_box(tract.run(i, scan).ok());
-                }
-                start.elapsed()
-            }));
-            ours_us = ours_us.min(per_inference((fp32.time)(scans, 1), n));
-            int8_us = int8_us.min(per_inference((int8.time)(scans, 1), n));
-            tiled_us = tiled_us.min(per_inference((tiled.time)(scans, 1), n));
-        }
+        let tract_us = best(args.rounds, n, || {
+            let start = Instant::now();
+            for (i, scan) in scans.iter().enumerate() {
+                std::hint::black_box(tract.run(i, scan).ok());
+            }
+            start.elapsed()
+        });
+        let base = base.get(name).copied().ok_or(format!("bench/native (base) did not time {name}"))?;
         let lite = litert.as_ref().and_then(|v| v["models"][name]["int8"]["invoke_us"]["median"].as_f64());
         let host = native.as_ref().and_then(|n| n.get(name)).copied();
         let fmt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
         let ratio = |a: Option<f64>, b: Option<f64>| a.zip(b).map_or("-".to_string(), |(a, b)| format!("{:.2}x", a / b));
         println!(
-            "{:<15} {:>9.1} {:>8.1} {:>8} {:>8.1} {:>10.1} {:>9} {:>9} {:>11} {:>12} {:>13} {:>14}",
+            "{:<15} {:>9.1} {:>8.1} {:>8} {:>8.1} {:>8} {:>10.1} {:>9} {:>11} {:>9} {:>12} {:>12} {:>13} {:>14}",
             name,
             tract_us,
-            ours_us,
+            base.fp32,
             fmt(host.map(|h| h.fp32)),
-            int8_us,
-            tiled_us,
+            base.int8,
+            fmt(host.map(|h| h.int8)),
+            base.tiled,
             fmt(host.map(|h| h.tiled)),
+            fmt(host.map(|h| h.tiled_quantized)),
             fmt(lite),
             ratio(Some(tract_us), host.map(|h| h.fp32)),
-            ratio(Some(tract_us), Some(tiled_us)),
+            ratio(Some(tract_us), Some(base.tiled)),
             ratio(lite, host.map(|h| h.tiled)),
-            ratio(lite, Some(tiled_us))
+            ratio(lite, host.map(|h| h.tiled_quantized))
         );
-        if let Some(h) = host {
-            eprintln!("{name}: portable int8 built for this CPU {:.1} us", h.int8);
-        }
     }
-    println!("ratios > 1 mean ours is faster; LiteRT = models/litert_bench.py invoke_us median (int8 already in the input tensor: no Python or quantization cost), ours = f32 in, quantize, run, dequantize");
+    println!("ratios > 1 mean ours is faster; LiteRT = models/litert_bench.py invoke_us median (int8 already in the input tensor: no Python or quantization cost)");
     Ok(())
 }
 

@@ -1,7 +1,8 @@
 //! `tinylidar-native-bench SCANS_DIR ROUNDS`: for every `SCANS_DIR/<model>.f32` (the model inputs of
 //! the recorded scans, little-endian f32, one scan after another, written by `tinylidar-bench`),
 //! the best-of-`ROUNDS` microseconds per inference of the generated int8 (portable and tiled shapes)
-//! and fp32 `predict`, one line per model: `<model> <int8 us> <tiled int8 us> <fp32 us>`. Built for
+//! and fp32 `predict`, and of the tiled module's `predict_quantized` (int8 in and out), one line
+//! per model: `<model> <int8 us> <tiled int8 us> <fp32 us> <tiled int8 quantized us>`. Built for
 //! the host CPU by `tinylidar-bench`.
 //!
 //! `tinylidar-native-bench --check DIR`: for every `DIR/<model>.i8` (quantized inputs, one scan of
@@ -89,13 +90,16 @@ fn main() -> ExitCode {
         (tiled.time)(&scans, 1);
         (fp32.time)(&scans, 1);
         let per = |d: std::time::Duration| d.as_secs_f64() * 1e6 / scans.len() as f64;
-        let (mut int8_us, mut tiled_us, mut fp32_us) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+        let quantized: Vec<Vec<i8>> = scans.iter().map(|scan| scan.iter().map(|&x| (tiled.quantize_input)(x)).collect()).collect();
+        (tiled.time_quantized)(&quantized, 1);
+        let (mut int8_us, mut tiled_us, mut fp32_us, mut quantized_us) = (f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY);
         for _ in 0..rounds.max(1) {
             int8_us = int8_us.min(per((int8.time)(&scans, 1)));
             tiled_us = tiled_us.min(per((tiled.time)(&scans, 1)));
             fp32_us = fp32_us.min(per((fp32.time)(&scans, 1)));
+            quantized_us = quantized_us.min(per((tiled.time_quantized)(&quantized, 1)));
         }
-        println!("{name} {int8_us} {tiled_us} {fp32_us}");
+        println!("{name} {int8_us} {tiled_us} {fp32_us} {quantized_us}");
     }
     ExitCode::SUCCESS
 }
