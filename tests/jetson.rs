@@ -2,9 +2,11 @@
 //!
 //! - `examples/jetson-ros-l/` is the crate `tinylidar-compile models/tinylidarnet_l.onnx --target
 //!   jetson-ros --out DIR` writes today from the repository's root, up to the source tree's absolute
-//!   path (committed as `../..`). The model in it is the int8 L module of `examples/pico-l`, which
-//!   tests/pico.rs checks against a fresh compile; here it goes through the real emitter again
-//!   instead of a second calibration. Refresh with `TINYLIDAR_BLESS=1 cargo test --test jetson`.
+//!   path (committed as `../..`). The model in it is the committed tiled L int8 module
+//!   (`models/generated/modules/tinylidarnet_l_int8_tiled.rs`: `--target jetson-ros` gives the
+//!   tiled shape), which compiler/tests/generated_modules.rs checks against a fresh compile; here it
+//!   goes through the real emitter again instead of a second calibration. Refresh with
+//!   `TINYLIDAR_BLESS=1 cargo test --test jetson`.
 //! - The node crate's own unit tests pass on the example (with both transports).
 //! - The example cross-builds for aarch64 (`aarch64-unknown-linux-musl`: a static binary that runs
 //!   on any JetPack), and `tinylidar-ros replay` under `qemu-aarch64` prints, for every bundled
@@ -27,7 +29,7 @@ const RECORDING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/data/record
 #[test]
 fn examples_jetson_ros_l_is_what_the_compiler_emits_today() {
     let model = "models/tinylidarnet_l.onnx";
-    let emitted = emitted::emit_relocated("jetson-ros", &emitted::l_int8_portable_as_model(), model);
+    let emitted = emitted::emit_relocated("jetson-ros", &emitted::l_int8_as_model("tinylidarnet_l_int8_tiled"), model);
     emitted::assert_example_is("jetson-ros-l", &emitted, model, "jetson");
 }
 

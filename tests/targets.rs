@@ -131,14 +131,16 @@ fn host_template_and_emitted_host_crate_print_the_workspace_modules_commands() {
     );
     assert_same(&parse(&stdout), &expected(&tiny, maps, &root().join("tests/data/models/tiny_cnn.onnx")), "template");
 
-    // Emission: TinyLidarNet S compiled to int8 as the CLI compiles it without --scans (and as its
-    // committed module was made), written as a host crate into a fresh folder.
+    // Emission: TinyLidarNet S compiled to int8 as the CLI compiles it for `--target host` without
+    // --scans (the tiled shape, of the calibration its committed modules were made with), written as
+    // a host crate into a fresh folder.
     let model = root().join("models/tinylidarnet_s.onnx");
     let graph = tinylidar_compile::import::import_path(&model).expect("imports");
     let recording = tinylidar_scans::open(RECORDING).and_then(|bag| bag.read_scans(None, |_, _| {})).expect("bundled recording");
     let inputs = check::model_inputs(&recording, &graph.metadata).expect("preprocess");
     let calibrate = Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
-    let int8 = tinylidar_compile::compile(graph, calibrate, &codegen::Options::named("model")).expect("int8");
+    let options = codegen::Options::named("model").with_kernels(codegen::Kernels::for_target("host"));
+    let int8 = tinylidar_compile::compile(graph, calibrate, &options).expect("int8");
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emitted-host-tinylidarnet_s");
     // Emitting twice into the same folder is allowed (it is an emitted crate by then).
     let _ = std::fs::remove_dir_all(&dir);

@@ -1,6 +1,7 @@
 //! Integer kernels that generated int8 modules call when they are compiled for a core where the
-//! compiler's own loops are not the fastest shape (`--target pico` and `--target qemu-m0`: the
-//! Cortex-M0+ of the RP2040).
+//! compiler's own loops are not the fastest shape: `--target pico` and `--target qemu-m0` (the
+//! Cortex-M0+ of the RP2040, the channel-blocked kernels below), and `--target host` and
+//! `--target jetson-ros` (64-bit application cores, [`tiled`]).
 //!
 //! # The channel-blocked dot product
 //!

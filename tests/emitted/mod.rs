@@ -88,13 +88,19 @@ pub fn assert_example_is(example: &str, emitted: &[(String, Vec<u8>)], model: &s
 /// weights file, so renaming that file is the whole difference; the examples these tests compare
 /// with were written by real compiles, so a missed difference fails them.
 pub fn l_int8_portable_as_model() -> codegen::Module {
+    l_int8_as_model("tinylidarnet_l_int8")
+}
+
+/// The committed L int8 module of another shape (`tinylidarnet_l_int8_tiled`), renamed `model`
+/// as `--target` names it.
+pub fn l_int8_as_model(module: &str) -> codegen::Module {
     let dir = root().join("models/generated/modules");
-    let text = std::fs::read_to_string(dir.join("tinylidarnet_l_int8.rs")).expect("the committed L int8 module");
-    let text = text.replace("tinylidarnet_l_int8.weights.bin", "model.weights.bin");
+    let text = std::fs::read_to_string(dir.join(format!("{module}.rs"))).expect("the committed L int8 module");
+    let text = text.replace(&format!("{module}.weights.bin"), "model.weights.bin");
     codegen::Module {
         name: "model".into(),
         file: syn::parse_file(&text).expect("the L module parses"),
         text,
-        weights: std::fs::read(dir.join("tinylidarnet_l_int8.weights.bin")).expect("its weights"),
+        weights: std::fs::read(dir.join(format!("{module}.weights.bin"))).expect("its weights"),
     }
 }

@@ -5,9 +5,9 @@
 //! `emit_*` function per construct; numbers become tokens only in [`helpers`]. What is common to
 //! both precisions (the doc header, the model constants, the metadata, the weights file) is emitted
 //! here; [`fp32`] and [`int8`] emit their scratch, entry points, layers and kernels. The module uses
-//! `core` only (no alloc, no std, no unsafe; the Cortex-M0 shape, [`blocked`], also calls
-//! `tinylidar_runtime::kernels`) and runs fixed-shape loops whose bounds are named
-//! constants.
+//! `core` only (no alloc, no std, no unsafe; the Cortex-M0 shape, [`blocked`], and the tiled
+//! shape, [`tiled`], also call `tinylidar_runtime::kernels`) and runs fixed-shape loops whose
+//! bounds are named constants.
 //!
 //! Weight matrices live in a sibling file (`<module>.weights.bin`, see [`Module::weights`]) that the
 //! module reads with `include_bytes!`: int8 weights as bytes, fp32 weights as little-endian f32
@@ -76,10 +76,12 @@ pub enum Kernels {
 }
 
 impl Kernels {
-    /// The shape a target template's model gets: the Cortex-M0 loops for the ARMv6-M boards.
+    /// The shape a target template's model gets: the Cortex-M0 loops for the ARMv6-M boards, the
+    /// tiled loops for the 64-bit cores (the host binary, the Jetson's ROS node).
     pub fn for_target(target: &str) -> Kernels {
         match target {
             "pico" | "qemu-m0" => Kernels::CortexM0,
+            "host" | "jetson-ros" => Kernels::Tiled,
             _ => Kernels::Portable,
         }
     }

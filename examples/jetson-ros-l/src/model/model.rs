@@ -4,7 +4,7 @@
 //! - Input: 1081 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 220,686; multiply-accumulates per inference: 1,546,960
 //! - RAM: 7,513 B of scratch (the caller's [`Scratch`]) + 4324 B input + 8 B output (f32), + a 64 B row buffer on the stack
-//! - Flash: 225,064 B of constants plus code; the weight matrices (220,288 B) are in `model.weights.bin` (sha256 `2c27e415aff8914801865fd95312335d8f0f7296ff4a2445f0b38001d60f90cd`), next to this file
+//! - Flash: 225,064 B of constants plus code; the weight matrices (245,972 B) are in `model.weights.bin` (sha256 `4db386fa4aae7779ea7851cbad3d95db34120d20bd144e433def0653604e1c71`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: percentile 99.99 + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 9.420925e-3, zero point -87, then tanh in f32
 //!
@@ -15,6 +15,13 @@
 //! multiplier[c]), max(-shift, 0)))`, where the high multiply rounds to nearest with ties toward +infinity
 //! (`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the
 //! division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.
+//!
+//! Kernels: tiled shape (64-bit cores). Activations are stored offset-binary (`u = x + 128` as a `u8`), weights
+//! int8 in blocks of 16 output channels and groups of 4 inputs; `sum(x w) = sum(u w) - 128 sum(w)`, the last
+//! term folded into the biases. Layers ending in the fused ReLU run `tinylidar_runtime::kernels::tiled::relu_rows`,
+//! tiles of 4 output rows x 16 channels with gemmlowp's requantization in 64-bit lanes (AVX-512 VNNI
+//! intrinsics when the build enables them, else their portable twin); the other layers run the blocked loops of
+//! the Cortex-M0 shape. The bits are those of the portable module.
 //!
 //! Layers:
 //!
@@ -30,8 +37,8 @@
 //! | dense3 | Dense relu | 50 | 10 | 510 | 500 | 620 | 7.040408e-3 | -128 | 7463..7513 | 0..10 | no |
 //! | dense4 | Dense tanh | 10 | 2 | 22 | 20 | 44 | 9.420925e-3 | -87 | 0..10 | 7511..7513 | no |
 //!
-//! Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]
-//! the caller owns (a `static` cell on an MCU keeps it off a small stack).
+//! Uses `core` and `tinylidar_runtime::kernels` only: no heap, no std, no unsafe here. Call [`predict`]
+//! with a scan and a [`Scratch`] the caller owns (a `static` cell on an MCU keeps it off a small stack).
 #![forbid(unsafe_code)]
 #![allow(
     clippy::excessive_precision,
@@ -123,20 +130,25 @@ pub const SPEED_SCALE_MPS: f32 = 8.0;
 /// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
 pub const WEIGHTS_FILE: &str = "model.weights.bin";
 /// sha256 of [`WEIGHTS_FILE`]'s bytes.
-pub const WEIGHTS_SHA256: &str = "2c27e415aff8914801865fd95312335d8f0f7296ff4a2445f0b38001d60f90cd";
+pub const WEIGHTS_SHA256: &str = "4db386fa4aae7779ea7851cbad3d95db34120d20bd144e433def0653604e1c71";
 /// Bytes of [`WEIGHTS_FILE`].
-pub const WEIGHTS_LEN: usize = 220288;
+pub const WEIGHTS_LEN: usize = 245972;
+/// Bytes aligned to a cache line: every layer's weights start on one.
+#[repr(C, align(64))]
+struct CacheAligned([u8; WEIGHTS_LEN]);
 /// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
 /// flash. A file of another length does not compile.
-static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!("model.weights.bin");
+static WEIGHTS: CacheAligned = CacheAligned(
+    *include_bytes!("model.weights.bin"),
+);
 /// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
 const fn weights(at: usize, len: usize) -> &'static [u8] {
-    WEIGHTS.split_at(at).1.split_at(len).0
+    WEIGHTS.0.split_at(at).1.split_at(len).0
 }
 /// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
 /// fixed at compile time (see the layer table above).
 pub struct Scratch {
-    arena: [i8; ARENA_BYTES],
+    arena: [u8; ARENA_BYTES],
 }
 impl Scratch {
     /// Zeroed scratch; `const` so it can live in a `static`.
@@ -161,7 +173,7 @@ pub fn predict(
         .iter_mut()
         .zip(scan)
     {
-        *q = quantize_input(x);
+        *q = to_offset_binary(quantize_input(x));
     }
     let raw = run(&mut scratch.arena);
     let mut out = [0.0f32; OUTPUT_LEN];
@@ -176,7 +188,13 @@ pub fn predict_quantized(
     scan: &[i8; INPUT_LEN * INPUT_CHANNELS],
     scratch: &mut Scratch,
 ) -> [i8; OUTPUT_LEN] {
-    scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].copy_from_slice(scan);
+    for (q, &x) in scratch
+        .arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS]
+        .iter_mut()
+        .zip(scan)
+    {
+        *q = to_offset_binary(x);
+    }
     run(&mut scratch.arena)
 }
 /// `clamp(round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT, -128, 127)`, rounding half away
@@ -200,7 +218,7 @@ pub fn output_q15(raw: &[i8; OUTPUT_LEN]) -> [i16; OUTPUT_LEN] {
     out
 }
 /// The layers in order, on the arena; returns the int8 outputs.
-fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
+fn run(arena: &mut [u8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
     conv1(arena);
     conv2(arena);
     conv3(arena);
@@ -211,7 +229,9 @@ fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
     dense3(arena);
     dense4(arena);
     let mut raw = [0i8; OUTPUT_LEN];
-    raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]);
+    for (q, &stored) in raw.iter_mut().zip(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]) {
+        *q = from_offset_binary(stored);
+    }
     raw
 }
 const CONV1_IN_LEN: usize = 1081;
@@ -224,17 +244,20 @@ const CONV1_READ_AT: usize = 0;
 const CONV1_WRITE_AT: usize = 1081;
 const CONV1_OUT_CHANNELS: usize = 24;
 const CONV1_ROW_LEN: usize = 10;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const CONV1_BLOCKS: usize = CONV1_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
 const CONV1_WEIGHT_AT: usize = 0;
 static CONV1_WEIGHT: &[u8] = weights(
     CONV1_WEIGHT_AT,
-    CONV1_OUT_CHANNELS * CONV1_ROW_LEN,
+    tiled::packed_len(CONV1_OUT_CHANNELS, CONV1_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
-    1536, 7646, 84400, 27151, 11166, -75661, 25019, 11115, 21516, 967, 45583, 541, 5197, 28155,
-    42252, 46789, 30933, 8550, 10375, 12347, -17435, -9860, -18305, -1428,
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [
+    896, 94, 48, 143, 30, -13, 59, -21, 140, 71, -113, 925, -179, -5, 12, 69, 85, 102, -121, 59,
+    613, 124, 383, -20,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
@@ -246,9 +269,9 @@ const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [
 const CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV1_SPLIT_MULTIPLIER: [SplitMultiplier; CONV1_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static CONV1_CHANNELS: [tiled::ChannelBlock; CONV1_BLOCKS] = tiled::channel_blocks(
+    &CONV1_BIAS,
     &CONV1_MULTIPLIER,
     &CONV1_SHIFT,
 );
@@ -257,6 +280,11 @@ const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 const CONV1_CLAMP_MIN: i32 = -128;
 const CONV1_CLAMP_MAX: i32 = 127;
 const _: () = assert!(
+    CONV1_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV1_CLAMP_MIN == i8::MIN as i32 &&
+    CONV1_CLAMP_MAX == i8::MAX as i32
+);
+const _: () = assert!(CONV1_ROW_LEN == CONV1_KERNEL * CONV1_IN_CHANNELS);
+const _: () = assert!(
     (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
     CONV1_IN_LEN
 );
@@ -264,26 +292,29 @@ const _: () = assert!(CONV1_READ_AT + CONV1_IN_LEN * CONV1_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= CONV1_READ_AT || CONV1_READ_AT
+    + CONV1_IN_LEN * CONV1_IN_CHANNELS <= CONV1_WRITE_AT
+);
 /// conv1: Conv1d 1081x1 -> 268x24, k10 s4 d1, relu (ONNX node `sequential_1/conv1d_1/convolution`). Reads arena 0..1081, writes 1081..7513.
-fn conv1(arena: &mut [i8; ARENA_BYTES]) {
-    for position in 0..CONV1_OUT_LEN {
-        let start = CONV1_READ_AT + position * CONV1_STRIDE * CONV1_IN_CHANNELS;
-        let mut row = [0i8; CONV1_OUT_CHANNELS];
-        let window = &arena[start..start + CONV1_KERNEL * CONV1_IN_CHANNELS];
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV1_BIAS[c]
-                + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV1_SPLIT_MULTIPLIER[c],
-                CONV1_OUTPUT_ZERO_POINT,
-                CONV1_CLAMP_MIN,
-                CONV1_CLAMP_MAX,
-            );
-        }
-        let at = CONV1_WRITE_AT + position * CONV1_OUT_CHANNELS;
-        arena[at..at + CONV1_OUT_CHANNELS].copy_from_slice(&row);
-    }
+fn conv1(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, output) = regions(
+        arena,
+        CONV1_READ_AT,
+        CONV1_IN_LEN * CONV1_IN_CHANNELS,
+        CONV1_WRITE_AT,
+        CONV1_OUT_LEN * CONV1_OUT_CHANNELS,
+    );
+    tiled::relu_rows(
+        input,
+        CONV1_OUT_LEN,
+        CONV1_STRIDE * CONV1_IN_CHANNELS,
+        CONV1_ROW_LEN,
+        CONV1_WEIGHT,
+        &CONV1_CHANNELS,
+        output,
+        CONV1_OUT_CHANNELS,
+    );
 }
 const CONV2_IN_LEN: usize = 268;
 const CONV2_IN_CHANNELS: usize = 24;
@@ -295,18 +326,20 @@ const CONV2_READ_AT: usize = 1081;
 const CONV2_WRITE_AT: usize = 1081;
 const CONV2_OUT_CHANNELS: usize = 36;
 const CONV2_ROW_LEN: usize = 192;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const CONV2_WEIGHT_AT: usize = 240;
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const CONV2_BLOCKS: usize = CONV2_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
+const CONV2_WEIGHT_AT: usize = 384;
 static CONV2_WEIGHT: &[u8] = weights(
     CONV2_WEIGHT_AT,
-    CONV2_OUT_CHANNELS * CONV2_ROW_LEN,
+    tiled::packed_len(CONV2_OUT_CHANNELS, CONV2_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
-    253054, 249889, 144164, 170945, -51255, -92566, -324832, -49238, 24076, -5597, 167370, 89260,
-    325044, 155247, 470857, -33383, 27332, -142058, -44428, 131440, 177392, 157077, 277331, 132766,
-    198703, -185164, 102680, 124634, 145945, 116112, 185053, -38216, 467820, 141905, 124603, -88133,
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [
+    -386, 545, -220, 577, 457, 106, 32, -86, 140, 291, 202, 44, 180, 239, 201, 409, 708, -234, 372,
+    368, 880, 21, 83, 414, -81, 180, -104, -422, 665, 144, 93, -72, 108, 81, 571, -197,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [
@@ -321,9 +354,9 @@ const CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [
     -10, -9, -9, -9, -9, -10, -10, -9, -9, -9, -10, -9, -10, -10, -9, -9, -9, -10, -10, -10, -9, -9,
     -9, -9, -9, -10, -10, -9, -9, -10, -9, -10, -10, -10, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV2_SPLIT_MULTIPLIER: [SplitMultiplier; CONV2_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static CONV2_CHANNELS: [tiled::ChannelBlock; CONV2_BLOCKS] = tiled::channel_blocks(
+    &CONV2_BIAS,
     &CONV2_MULTIPLIER,
     &CONV2_SHIFT,
 );
@@ -331,6 +364,11 @@ const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
 const CONV2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    CONV2_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV2_CLAMP_MIN == i8::MIN as i32 &&
+    CONV2_CLAMP_MAX == i8::MAX as i32
+);
+const _: () = assert!(CONV2_ROW_LEN == CONV2_KERNEL * CONV2_IN_CHANNELS);
 const _: () = assert!(
     (CONV2_OUT_LEN - 1) * CONV2_STRIDE + (CONV2_KERNEL - 1) * CONV2_DILATION <
     CONV2_IN_LEN
@@ -341,24 +379,25 @@ const _: () = assert!(
 );
 const _: () = assert!(CONV2_OUT_CHANNELS <= CONV2_STRIDE * CONV2_IN_CHANNELS);
 /// conv2: Conv1d 268x24 -> 66x36, k8 s4 d1, relu (ONNX node `sequential_1/conv1d_1_2/convolution`). Reads arena 1081..7513, writes 1081..3457; in place: a stored row never reaches input a later row reads (out_channels <= stride * in_channels).
-fn conv2(arena: &mut [i8; ARENA_BYTES]) {
-    for position in 0..CONV2_OUT_LEN {
-        let start = CONV2_READ_AT + position * CONV2_STRIDE * CONV2_IN_CHANNELS;
-        let mut row = [0i8; CONV2_OUT_CHANNELS];
-        let window = &arena[start..start + CONV2_KERNEL * CONV2_IN_CHANNELS];
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV2_BIAS[c]
-                + dot_i8(window, &CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV2_SPLIT_MULTIPLIER[c],
-                CONV2_OUTPUT_ZERO_POINT,
-                CONV2_CLAMP_MIN,
-                CONV2_CLAMP_MAX,
-            );
-        }
-        let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
-        arena[at..at + CONV2_OUT_CHANNELS].copy_from_slice(&row);
+fn conv2(arena: &mut [u8; ARENA_BYTES]) {
+    let input_end = CONV2_READ_AT + CONV2_IN_LEN * CONV2_IN_CHANNELS;
+    for first in (0..CONV2_OUT_LEN).step_by(tiled::TILE_ROWS) {
+        let rows = tiled::TILE_ROWS.min(CONV2_OUT_LEN - first);
+        let start = CONV2_READ_AT + first * CONV2_STRIDE * CONV2_IN_CHANNELS;
+        let mut tile = [0u8; tiled::TILE_ROWS * CONV2_OUT_CHANNELS];
+        let tile = &mut tile[..rows * CONV2_OUT_CHANNELS];
+        tiled::relu_rows(
+            &arena[start..input_end],
+            rows,
+            CONV2_STRIDE * CONV2_IN_CHANNELS,
+            CONV2_ROW_LEN,
+            CONV2_WEIGHT,
+            &CONV2_CHANNELS,
+            tile,
+            CONV2_OUT_CHANNELS,
+        );
+        let at = CONV2_WRITE_AT + first * CONV2_OUT_CHANNELS;
+        arena[at..at + tile.len()].copy_from_slice(tile);
     }
 }
 const CONV3_IN_LEN: usize = 66;
@@ -371,19 +410,21 @@ const CONV3_READ_AT: usize = 1081;
 const CONV3_WRITE_AT: usize = 5977;
 const CONV3_OUT_CHANNELS: usize = 48;
 const CONV3_ROW_LEN: usize = 144;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const CONV3_WEIGHT_AT: usize = 7152;
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const CONV3_BLOCKS: usize = CONV3_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
+const CONV3_WEIGHT_AT: usize = 9600;
 static CONV3_WEIGHT: &[u8] = weights(
     CONV3_WEIGHT_AT,
-    CONV3_OUT_CHANNELS * CONV3_ROW_LEN,
+    tiled::packed_len(CONV3_OUT_CHANNELS, CONV3_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
-    -20744, -14827, -139728, -14749, 86444, -1155, 91291, -96601, 7787, 182745, -8943, 106602,
-    114259, -2067, -194445, 46736, -62579, -38422, -260494, -133602, 74663, 53256, -46995, -33038,
-    -220359, 244729, -132924, -45214, -35309, -21237, 62033, 250704, -140835, 1196, 176824, -2950,
-    -116673, 23585, 84749, -87717, -42583, -44194, -45003, -100546, -39014, 40033, 45152, 65184,
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const CONV3_BIAS: [i32; CONV3_OUT_CHANNELS] = [
+    -264, 661, -80, 227, 44, 253, -229, 39, 107, 89, 145, 106, 723, 109, -13, 16, 13, -22, 242, 30,
+    -89, 392, 237, 114, -71, -7, -188, -158, 147, -245, -47, -48, -35, -84, 56, 122, 63, 545, 141,
+    91, 41, 222, 181, 62, -358, 353, 864, 32,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV3_MULTIPLIER: [i32; CONV3_OUT_CHANNELS] = [
@@ -399,9 +440,9 @@ const CONV3_SHIFT: [i32; CONV3_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV3_SPLIT_MULTIPLIER: [SplitMultiplier; CONV3_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static CONV3_CHANNELS: [tiled::ChannelBlock; CONV3_BLOCKS] = tiled::channel_blocks(
+    &CONV3_BIAS,
     &CONV3_MULTIPLIER,
     &CONV3_SHIFT,
 );
@@ -410,6 +451,11 @@ const CONV3_OUTPUT_ZERO_POINT: i32 = -128;
 const CONV3_CLAMP_MIN: i32 = -128;
 const CONV3_CLAMP_MAX: i32 = 127;
 const _: () = assert!(
+    CONV3_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV3_CLAMP_MIN == i8::MIN as i32 &&
+    CONV3_CLAMP_MAX == i8::MAX as i32
+);
+const _: () = assert!(CONV3_ROW_LEN == CONV3_KERNEL * CONV3_IN_CHANNELS);
+const _: () = assert!(
     (CONV3_OUT_LEN - 1) * CONV3_STRIDE + (CONV3_KERNEL - 1) * CONV3_DILATION <
     CONV3_IN_LEN
 );
@@ -417,26 +463,29 @@ const _: () = assert!(CONV3_READ_AT + CONV3_IN_LEN * CONV3_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV3_WRITE_AT + CONV3_OUT_LEN * CONV3_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV3_WRITE_AT + CONV3_OUT_LEN * CONV3_OUT_CHANNELS <= CONV3_READ_AT || CONV3_READ_AT
+    + CONV3_IN_LEN * CONV3_IN_CHANNELS <= CONV3_WRITE_AT
+);
 /// conv3: Conv1d 66x36 -> 32x48, k4 s2 d1, relu (ONNX node `sequential_1/conv1d_2_1/convolution`). Reads arena 1081..3457, writes 5977..7513.
-fn conv3(arena: &mut [i8; ARENA_BYTES]) {
-    for position in 0..CONV3_OUT_LEN {
-        let start = CONV3_READ_AT + position * CONV3_STRIDE * CONV3_IN_CHANNELS;
-        let mut row = [0i8; CONV3_OUT_CHANNELS];
-        let window = &arena[start..start + CONV3_KERNEL * CONV3_IN_CHANNELS];
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV3_BIAS[c]
-                + dot_i8(window, &CONV3_WEIGHT[c * CONV3_ROW_LEN..][..CONV3_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV3_SPLIT_MULTIPLIER[c],
-                CONV3_OUTPUT_ZERO_POINT,
-                CONV3_CLAMP_MIN,
-                CONV3_CLAMP_MAX,
-            );
-        }
-        let at = CONV3_WRITE_AT + position * CONV3_OUT_CHANNELS;
-        arena[at..at + CONV3_OUT_CHANNELS].copy_from_slice(&row);
-    }
+fn conv3(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, output) = regions(
+        arena,
+        CONV3_READ_AT,
+        CONV3_IN_LEN * CONV3_IN_CHANNELS,
+        CONV3_WRITE_AT,
+        CONV3_OUT_LEN * CONV3_OUT_CHANNELS,
+    );
+    tiled::relu_rows(
+        input,
+        CONV3_OUT_LEN,
+        CONV3_STRIDE * CONV3_IN_CHANNELS,
+        CONV3_ROW_LEN,
+        CONV3_WEIGHT,
+        &CONV3_CHANNELS,
+        output,
+        CONV3_OUT_CHANNELS,
+    );
 }
 const CONV4_IN_LEN: usize = 32;
 const CONV4_IN_CHANNELS: usize = 48;
@@ -448,21 +497,22 @@ const CONV4_READ_AT: usize = 5977;
 const CONV4_WRITE_AT: usize = 0;
 const CONV4_OUT_CHANNELS: usize = 64;
 const CONV4_ROW_LEN: usize = 144;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const CONV4_WEIGHT_AT: usize = 14064;
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const CONV4_BLOCKS: usize = CONV4_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
+const CONV4_WEIGHT_AT: usize = 16512;
 static CONV4_WEIGHT: &[u8] = weights(
     CONV4_WEIGHT_AT,
-    CONV4_OUT_CHANNELS * CONV4_ROW_LEN,
+    tiled::packed_len(CONV4_OUT_CHANNELS, CONV4_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
-    49547, -106940, 116561, -110808, 92366, -6420, -80858, 164602, 136941, -91677, -18677, -34685,
-    -49617, 106904, 135847, -40652, -104215, 1992, -2325, -165531, 80493, 23259, 117689, -6026,
-    -50260, 83867, 92801, 9086, -122948, 127244, 192258, -15671, 9775, 140258, -137704, 106835,
-    206530, -63834, -181867, 117867, -273098, -181331, 2658, 123065, 159968, 426, -22249, 165402,
-    -96100, -16704, 159502, 93431, 35764, 152585, 178522, 211843, -130494, 44418, -72918, -3967,
-    99973, 14031, -6377, -135366,
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const CONV4_BIAS: [i32; CONV4_OUT_CHANNELS] = [
+    11, 68, -175, 40, 206, 108, -218, -134, -19, 99, -117, 131, 175, 24, 551, 180, -23, 584, -277,
+    357, 237, 347, 185, 246, -84, 27, 257, 126, 60, 12, -126, -55, -81, -30, 152, -173, -190, -90,
+    -107, 235, 54, 45, 354, 185, -160, -86, 23, 794, -100, 64, -114, 119, 180, 9, 90, -125, -190,
+    258, -86, 1, 133, 79, -105, 58,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV4_MULTIPLIER: [i32; CONV4_OUT_CHANNELS] = [
@@ -482,9 +532,9 @@ const CONV4_SHIFT: [i32; CONV4_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9, -9, -8, -8, -9, -8, -9, -8,
     -8, -9, -9, -8, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -8, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV4_SPLIT_MULTIPLIER: [SplitMultiplier; CONV4_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static CONV4_CHANNELS: [tiled::ChannelBlock; CONV4_BLOCKS] = tiled::channel_blocks(
+    &CONV4_BIAS,
     &CONV4_MULTIPLIER,
     &CONV4_SHIFT,
 );
@@ -493,6 +543,11 @@ const CONV4_OUTPUT_ZERO_POINT: i32 = -128;
 const CONV4_CLAMP_MIN: i32 = -128;
 const CONV4_CLAMP_MAX: i32 = 127;
 const _: () = assert!(
+    CONV4_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV4_CLAMP_MIN == i8::MIN as i32 &&
+    CONV4_CLAMP_MAX == i8::MAX as i32
+);
+const _: () = assert!(CONV4_ROW_LEN == CONV4_KERNEL * CONV4_IN_CHANNELS);
+const _: () = assert!(
     (CONV4_OUT_LEN - 1) * CONV4_STRIDE + (CONV4_KERNEL - 1) * CONV4_DILATION <
     CONV4_IN_LEN
 );
@@ -500,26 +555,29 @@ const _: () = assert!(CONV4_READ_AT + CONV4_IN_LEN * CONV4_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV4_WRITE_AT + CONV4_OUT_LEN * CONV4_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV4_WRITE_AT + CONV4_OUT_LEN * CONV4_OUT_CHANNELS <= CONV4_READ_AT || CONV4_READ_AT
+    + CONV4_IN_LEN * CONV4_IN_CHANNELS <= CONV4_WRITE_AT
+);
 /// conv4: Conv1d 32x48 -> 30x64, k3 s1 d1, relu (ONNX node `sequential_1/conv1d_3_1/convolution`). Reads arena 5977..7513, writes 0..1920.
-fn conv4(arena: &mut [i8; ARENA_BYTES]) {
-    for position in 0..CONV4_OUT_LEN {
-        let start = CONV4_READ_AT + position * CONV4_STRIDE * CONV4_IN_CHANNELS;
-        let mut row = [0i8; CONV4_OUT_CHANNELS];
-        let window = &arena[start..start + CONV4_KERNEL * CONV4_IN_CHANNELS];
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV4_BIAS[c]
-                + dot_i8(window, &CONV4_WEIGHT[c * CONV4_ROW_LEN..][..CONV4_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV4_SPLIT_MULTIPLIER[c],
-                CONV4_OUTPUT_ZERO_POINT,
-                CONV4_CLAMP_MIN,
-                CONV4_CLAMP_MAX,
-            );
-        }
-        let at = CONV4_WRITE_AT + position * CONV4_OUT_CHANNELS;
-        arena[at..at + CONV4_OUT_CHANNELS].copy_from_slice(&row);
-    }
+fn conv4(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, output) = regions(
+        arena,
+        CONV4_READ_AT,
+        CONV4_IN_LEN * CONV4_IN_CHANNELS,
+        CONV4_WRITE_AT,
+        CONV4_OUT_LEN * CONV4_OUT_CHANNELS,
+    );
+    tiled::relu_rows(
+        input,
+        CONV4_OUT_LEN,
+        CONV4_STRIDE * CONV4_IN_CHANNELS,
+        CONV4_ROW_LEN,
+        CONV4_WEIGHT,
+        &CONV4_CHANNELS,
+        output,
+        CONV4_OUT_CHANNELS,
+    );
 }
 const CONV5_IN_LEN: usize = 30;
 const CONV5_IN_CHANNELS: usize = 64;
@@ -531,21 +589,22 @@ const CONV5_READ_AT: usize = 0;
 const CONV5_WRITE_AT: usize = 5721;
 const CONV5_OUT_CHANNELS: usize = 64;
 const CONV5_ROW_LEN: usize = 192;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const CONV5_WEIGHT_AT: usize = 23280;
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const CONV5_BLOCKS: usize = CONV5_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
+const CONV5_WEIGHT_AT: usize = 25728;
 static CONV5_WEIGHT: &[u8] = weights(
     CONV5_WEIGHT_AT,
-    CONV5_OUT_CHANNELS * CONV5_ROW_LEN,
+    tiled::packed_len(CONV5_OUT_CHANNELS, CONV5_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
-    -23621, 147615, 20991, 14202, -68621, -201240, -266289, -152500, -140363, -11204, -24637,
-    -26906, -91475, 95227, -136893, -45086, -20990, -101175, 147948, -8887, -32077, 111841, 8114,
-    -66362, 142963, 78871, 183840, 36961, -15606, 44531, 44308, -33050, -161660, -21772, -183809,
-    289385, 33406, 15777, 38787, -225115, -76616, 35706, -82104, 7877, -40292, -121741, -192132,
-    87993, 112684, 77125, -4860, -235440, 65602, -75755, 10874, 190123, 45777, -5592, -71323,
-    187963, 117166, -95403, -97810, 117765,
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const CONV5_BIAS: [i32; CONV5_OUT_CHANNELS] = [
+    59, 31, 255, 122, 115, -24, -177, 204, -75, 1340, 67, 230, -211, -5, -189, 98, 898, 713, 364,
+    329, 947, 353, 1074, 326, 627, -105, -96, 97, 10, 243, 20, 102, 132, 116, 255, 233, 1406, 33,
+    259, -91, 568, 122, 72, 325, 156, -141, -132, 185, 172, -59, 388, 80, 578, 405, 122, 43, -47,
+    296, -155, -69, 174, -171, 238, -251,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV5_MULTIPLIER: [i32; CONV5_OUT_CHANNELS] = [
@@ -565,9 +624,9 @@ const CONV5_SHIFT: [i32; CONV5_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV5_SPLIT_MULTIPLIER: [SplitMultiplier; CONV5_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static CONV5_CHANNELS: [tiled::ChannelBlock; CONV5_BLOCKS] = tiled::channel_blocks(
+    &CONV5_BIAS,
     &CONV5_MULTIPLIER,
     &CONV5_SHIFT,
 );
@@ -576,6 +635,11 @@ const CONV5_OUTPUT_ZERO_POINT: i32 = -128;
 const CONV5_CLAMP_MIN: i32 = -128;
 const CONV5_CLAMP_MAX: i32 = 127;
 const _: () = assert!(
+    CONV5_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV5_CLAMP_MIN == i8::MIN as i32 &&
+    CONV5_CLAMP_MAX == i8::MAX as i32
+);
+const _: () = assert!(CONV5_ROW_LEN == CONV5_KERNEL * CONV5_IN_CHANNELS);
+const _: () = assert!(
     (CONV5_OUT_LEN - 1) * CONV5_STRIDE + (CONV5_KERNEL - 1) * CONV5_DILATION <
     CONV5_IN_LEN
 );
@@ -583,50 +647,53 @@ const _: () = assert!(CONV5_READ_AT + CONV5_IN_LEN * CONV5_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV5_WRITE_AT + CONV5_OUT_LEN * CONV5_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV5_WRITE_AT + CONV5_OUT_LEN * CONV5_OUT_CHANNELS <= CONV5_READ_AT || CONV5_READ_AT
+    + CONV5_IN_LEN * CONV5_IN_CHANNELS <= CONV5_WRITE_AT
+);
 /// conv5: Conv1d 30x64 -> 28x64, k3 s1 d1, relu (ONNX node `sequential_1/conv1d_4_1/convolution`). Reads arena 0..1920, writes 5721..7513.
-fn conv5(arena: &mut [i8; ARENA_BYTES]) {
-    for position in 0..CONV5_OUT_LEN {
-        let start = CONV5_READ_AT + position * CONV5_STRIDE * CONV5_IN_CHANNELS;
-        let mut row = [0i8; CONV5_OUT_CHANNELS];
-        let window = &arena[start..start + CONV5_KERNEL * CONV5_IN_CHANNELS];
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV5_BIAS[c]
-                + dot_i8(window, &CONV5_WEIGHT[c * CONV5_ROW_LEN..][..CONV5_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV5_SPLIT_MULTIPLIER[c],
-                CONV5_OUTPUT_ZERO_POINT,
-                CONV5_CLAMP_MIN,
-                CONV5_CLAMP_MAX,
-            );
-        }
-        let at = CONV5_WRITE_AT + position * CONV5_OUT_CHANNELS;
-        arena[at..at + CONV5_OUT_CHANNELS].copy_from_slice(&row);
-    }
+fn conv5(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, output) = regions(
+        arena,
+        CONV5_READ_AT,
+        CONV5_IN_LEN * CONV5_IN_CHANNELS,
+        CONV5_WRITE_AT,
+        CONV5_OUT_LEN * CONV5_OUT_CHANNELS,
+    );
+    tiled::relu_rows(
+        input,
+        CONV5_OUT_LEN,
+        CONV5_STRIDE * CONV5_IN_CHANNELS,
+        CONV5_ROW_LEN,
+        CONV5_WEIGHT,
+        &CONV5_CHANNELS,
+        output,
+        CONV5_OUT_CHANNELS,
+    );
 }
 const DENSE1_IN_FEATURES: usize = 1792;
 const DENSE1_READ_AT: usize = 5721;
 const DENSE1_WRITE_AT: usize = 0;
 const DENSE1_OUT_CHANNELS: usize = 100;
 const DENSE1_ROW_LEN: usize = 1792;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const DENSE1_WEIGHT_AT: usize = 35568;
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const DENSE1_BLOCKS: usize = DENSE1_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
+const DENSE1_WEIGHT_AT: usize = 38016;
 static DENSE1_WEIGHT: &[u8] = weights(
     DENSE1_WEIGHT_AT,
-    DENSE1_OUT_CHANNELS * DENSE1_ROW_LEN,
+    tiled::packed_len(DENSE1_OUT_CHANNELS, DENSE1_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
-    -52514, -166086, -433394, 370924, 719341, 127191, 256907, -13060, 291997, 255243, -188220,
-    455225, -114689, -316057, -321639, 308549, 229073, -260328, -479027, 457913, -265358, -139370,
-    198638, -412892, -133803, -579903, -214007, 442709, -439375, 39867, -459670, 172849, -103109,
-    186875, 54400, 93457, 191713, -30607, -152187, -828553, 308355, 58431, -485835, 165812, 652981,
-    -50509, 271660, -260645, 57793, 284368, 687189, -38956, -107259, -453621, 201405, -74192,
-    113031, 534752, 236103, -84449, 86205, -69292, 209339, 332803, 218996, -26645, -730263, 148206,
-    276810, 718495, -485923, -21823, -611957, -159516, 446943, -94660, 92505, -207906, 219489,
-    383740, -459673, -376417, -147556, 394080, -11045, -834232, 21581, -346868, -227187, -179251,
-    141934, 160630, -105539, -440869, -437999, -73614, -724428, 260279, -197454, 315650,
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [
+    -34, 314, 142, 876, -531, -809, 523, -260, 797, -245, 68, -71, -257, -25, 153, 197, -47, 408,
+    -819, 441, -14, 150, -658, 164, -43, 65, -247, 469, 561, 699, -1046, -591, 1339, -645, -128,
+    785, 225, 497, 5, -1545, 387, 447, -1483, -76, 309, 691, 556, -805, 193, -176, 341, -172, 1285,
+    523, 701, 176, 1159, -160, -57, -609, 445, 212, 699, -893, 1012, 619, 617, 110, -438, 1311,
+    -547, 65, -757, 228, 1247, 316, -167, 350, 97, 252, -537, -865, -1124, 224, 91, -56, 205, -1140,
+    653, -691, 1006, -138, -67, 603, -367, -270, 436, 311, -462, 386,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
@@ -653,9 +720,9 @@ const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [
     -8, -9, -10, -9, -9, -10, -9, -9, -9, -10, -10, -9, -9, -9, -9, -10, -10, -9, -9, -10, -9, -9,
     -9, -9, -9, -9, -10, -9, -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static DENSE1_CHANNELS: [tiled::ChannelBlock; DENSE1_BLOCKS] = tiled::channel_blocks(
+    &DENSE1_BIAS,
     &DENSE1_MULTIPLIER,
     &DENSE1_SHIFT,
 );
@@ -663,6 +730,10 @@ const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
 const DENSE1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE1_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE1_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE1_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE1_ROW_LEN == DENSE1_IN_FEATURES);
 const _: () = assert!(
     DENSE1_READ_AT + DENSE1_IN_FEATURES <= ARENA_BYTES && DENSE1_WRITE_AT +
@@ -673,40 +744,45 @@ const _: () = assert!(
     DENSE1_IN_FEATURES <= DENSE1_WRITE_AT
 );
 /// dense1: Dense 1792 -> 100, relu (ONNX node `sequential_1/dense_1/MatMul`). Reads arena 5721..7513, writes 0..100.
-fn dense1(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE1_OUT_CHANNELS {
-        let acc = DENSE1_BIAS[c]
-            + dot_i8(
-                &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
-                &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
-            );
-        arena[DENSE1_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE1_SPLIT_MULTIPLIER[c],
-            DENSE1_OUTPUT_ZERO_POINT,
-            DENSE1_CLAMP_MIN,
-            DENSE1_CLAMP_MAX,
-        );
-    }
+fn dense1(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, outputs) = regions(
+        arena,
+        DENSE1_READ_AT,
+        DENSE1_IN_FEATURES,
+        DENSE1_WRITE_AT,
+        DENSE1_OUT_CHANNELS,
+    );
+    tiled::relu_rows(
+        input,
+        1,
+        DENSE1_ROW_LEN,
+        DENSE1_ROW_LEN,
+        DENSE1_WEIGHT,
+        &DENSE1_CHANNELS,
+        outputs,
+        DENSE1_OUT_CHANNELS,
+    );
 }
 const DENSE2_IN_FEATURES: usize = 100;
 const DENSE2_READ_AT: usize = 0;
 const DENSE2_WRITE_AT: usize = 7463;
 const DENSE2_OUT_CHANNELS: usize = 50;
 const DENSE2_ROW_LEN: usize = 100;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const DENSE2_WEIGHT_AT: usize = 214768;
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const DENSE2_BLOCKS: usize = DENSE2_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
+const DENSE2_WEIGHT_AT: usize = 238720;
 static DENSE2_WEIGHT: &[u8] = weights(
     DENSE2_WEIGHT_AT,
-    DENSE2_OUT_CHANNELS * DENSE2_ROW_LEN,
+    tiled::packed_len(DENSE2_OUT_CHANNELS, DENSE2_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
-    -27069, 5709, 69930, 85969, -19700, 45535, 245405, -50170, 30741, 39886, -66530, 93658, -9489,
-    39442, -85942, -28976, -56520, 44633, -81175, 18544, 8622, 16849, 76987, 99950, -1204, -19841,
-    -8030, -126242, -118313, -44874, 3159, -100554, 93632, -79380, -77712, -34907, 52803, -101872,
-    6639, 39112, -212200, 49657, -97087, -93935, -137627, 39060, 157911, -50740, -4506, 6449,
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [
+    67, -51, 170, 81, -628, -161, 413, 518, 277, 78, -866, 90, 239, -238, -54, -176, -456, -167,
+    105, 240, -82, 849, -69, 750, 76, 127, 290, 222, -169, -458, -41, 54, 320, -532, 112, -219, 195,
+    -112, 111, 456, -104, -135, 193, -239, -283, 20, -169, -52, 230, 433,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [
@@ -724,9 +800,9 @@ const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [
     -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9, -9,
     -9, -9,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE2_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE2_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static DENSE2_CHANNELS: [tiled::ChannelBlock; DENSE2_BLOCKS] = tiled::channel_blocks(
+    &DENSE2_BIAS,
     &DENSE2_MULTIPLIER,
     &DENSE2_SHIFT,
 );
@@ -734,6 +810,10 @@ const DENSE2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE2_CLAMP_MIN: i32 = -128;
 const DENSE2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE2_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE2_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE2_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE2_ROW_LEN == DENSE2_IN_FEATURES);
 const _: () = assert!(
     DENSE2_READ_AT + DENSE2_IN_FEATURES <= ARENA_BYTES && DENSE2_WRITE_AT +
@@ -744,37 +824,43 @@ const _: () = assert!(
     DENSE2_IN_FEATURES <= DENSE2_WRITE_AT
 );
 /// dense2: Dense 100 -> 50, relu (ONNX node `sequential_1/dense_1_2/MatMul`). Reads arena 0..100, writes 7463..7513.
-fn dense2(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE2_OUT_CHANNELS {
-        let acc = DENSE2_BIAS[c]
-            + dot_i8(
-                &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
-                &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
-            );
-        arena[DENSE2_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE2_SPLIT_MULTIPLIER[c],
-            DENSE2_OUTPUT_ZERO_POINT,
-            DENSE2_CLAMP_MIN,
-            DENSE2_CLAMP_MAX,
-        );
-    }
+fn dense2(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, outputs) = regions(
+        arena,
+        DENSE2_READ_AT,
+        DENSE2_IN_FEATURES,
+        DENSE2_WRITE_AT,
+        DENSE2_OUT_CHANNELS,
+    );
+    tiled::relu_rows(
+        input,
+        1,
+        DENSE2_ROW_LEN,
+        DENSE2_ROW_LEN,
+        DENSE2_WEIGHT,
+        &DENSE2_CHANNELS,
+        outputs,
+        DENSE2_OUT_CHANNELS,
+    );
 }
 const DENSE3_IN_FEATURES: usize = 50;
 const DENSE3_READ_AT: usize = 7463;
 const DENSE3_WRITE_AT: usize = 0;
 const DENSE3_OUT_CHANNELS: usize = 10;
 const DENSE3_ROW_LEN: usize = 50;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const DENSE3_WEIGHT_AT: usize = 219768;
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const DENSE3_BLOCKS: usize = DENSE3_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
+const DENSE3_WEIGHT_AT: usize = 245120;
 static DENSE3_WEIGHT: &[u8] = weights(
     DENSE3_WEIGHT_AT,
-    DENSE3_OUT_CHANNELS * DENSE3_ROW_LEN,
+    tiled::packed_len(DENSE3_OUT_CHANNELS, DENSE3_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
-    -2403, -6512, -121405, -34691, 95263, 7748, -44010, -18418, 66114, 110240,
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const DENSE3_BIAS: [i32; DENSE3_OUT_CHANNELS] = [
+    -483, 16, 323, -259, 159, -60, -106, 142, -62, 160,
 ];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
@@ -784,9 +870,9 @@ const DENSE3_MULTIPLIER: [i32; DENSE3_OUT_CHANNELS] = [
 const DENSE3_SHIFT: [i32; DENSE3_OUT_CHANNELS] = [
     -8, -8, -8, -8, -8, -8, -8, -8, -8, -8,
 ];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE3_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE3_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static DENSE3_CHANNELS: [tiled::ChannelBlock; DENSE3_BLOCKS] = tiled::channel_blocks(
+    &DENSE3_BIAS,
     &DENSE3_MULTIPLIER,
     &DENSE3_SHIFT,
 );
@@ -794,6 +880,10 @@ const DENSE3_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE3_CLAMP_MIN: i32 = -128;
 const DENSE3_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE3_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE3_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE3_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE3_ROW_LEN == DENSE3_IN_FEATURES);
 const _: () = assert!(
     DENSE3_READ_AT + DENSE3_IN_FEATURES <= ARENA_BYTES && DENSE3_WRITE_AT +
@@ -804,36 +894,42 @@ const _: () = assert!(
     DENSE3_IN_FEATURES <= DENSE3_WRITE_AT
 );
 /// dense3: Dense 50 -> 10, relu (ONNX node `sequential_1/dense_2_1/MatMul`). Reads arena 7463..7513, writes 0..10.
-fn dense3(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE3_OUT_CHANNELS {
-        let acc = DENSE3_BIAS[c]
-            + dot_i8(
-                &arena[DENSE3_READ_AT..DENSE3_READ_AT + DENSE3_IN_FEATURES],
-                &DENSE3_WEIGHT[c * DENSE3_ROW_LEN..][..DENSE3_ROW_LEN],
-            );
-        arena[DENSE3_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE3_SPLIT_MULTIPLIER[c],
-            DENSE3_OUTPUT_ZERO_POINT,
-            DENSE3_CLAMP_MIN,
-            DENSE3_CLAMP_MAX,
-        );
-    }
+fn dense3(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, outputs) = regions(
+        arena,
+        DENSE3_READ_AT,
+        DENSE3_IN_FEATURES,
+        DENSE3_WRITE_AT,
+        DENSE3_OUT_CHANNELS,
+    );
+    tiled::relu_rows(
+        input,
+        1,
+        DENSE3_ROW_LEN,
+        DENSE3_ROW_LEN,
+        DENSE3_WEIGHT,
+        &DENSE3_CHANNELS,
+        outputs,
+        DENSE3_OUT_CHANNELS,
+    );
 }
 const DENSE4_IN_FEATURES: usize = 10;
 const DENSE4_READ_AT: usize = 0;
 const DENSE4_WRITE_AT: usize = 7511;
 const DENSE4_OUT_CHANNELS: usize = 2;
 const DENSE4_ROW_LEN: usize = 10;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const DENSE4_WEIGHT_AT: usize = 220268;
+/// Output channels of the narrower last block.
+const DENSE4_LAST_LANES: usize = 2;
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
+const DENSE4_WEIGHT_AT: usize = 245952;
 static DENSE4_WEIGHT: &[u8] = weights(
     DENSE4_WEIGHT_AT,
     DENSE4_OUT_CHANNELS * DENSE4_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [-27260, 36911];
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
+static DENSE4_BIAS: [i32; DENSE4_OUT_CHANNELS] = [132, 47];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE4_MULTIPLIER: [i32; DENSE4_OUT_CHANNELS] = [2084349064, 2022686047];
 const DENSE4_SHIFT: [i32; DENSE4_OUT_CHANNELS] = [-8, -8];
@@ -857,46 +953,78 @@ const _: () = assert!(
     DENSE4_IN_FEATURES <= DENSE4_WRITE_AT
 );
 /// dense4: Dense 10 -> 2, tanh (ONNX node `sequential_1/dense_3_1/MatMul`). Reads arena 0..10, writes 7511..7513.
-fn dense4(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE4_OUT_CHANNELS {
-        let acc = DENSE4_BIAS[c]
-            + dot_i8(
-                &arena[DENSE4_READ_AT..DENSE4_READ_AT + DENSE4_IN_FEATURES],
-                &DENSE4_WEIGHT[c * DENSE4_ROW_LEN..][..DENSE4_ROW_LEN],
-            );
-        arena[DENSE4_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE4_SPLIT_MULTIPLIER[c],
-            DENSE4_OUTPUT_ZERO_POINT,
-            DENSE4_CLAMP_MIN,
-            DENSE4_CLAMP_MAX,
+fn dense4(arena: &mut [u8; ARENA_BYTES]) {
+    let (window, outputs) = regions(
+        arena,
+        DENSE4_READ_AT,
+        DENSE4_IN_FEATURES,
+        DENSE4_WRITE_AT,
+        DENSE4_OUT_CHANNELS,
+    );
+    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+    let mut last_sums = [0i32; DENSE4_LAST_LANES];
+    kernels::dot_block(window, DENSE4_WEIGHT, &mut last_sums);
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .zip(&last_sums)
+        .zip(DENSE4_BIAS.iter())
+        .zip(DENSE4_SPLIT_MULTIPLIER.iter())
+    {
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE4_OUTPUT_ZERO_POINT,
+                DENSE4_CLAMP_MIN,
+                DENSE4_CLAMP_MAX,
+            ),
         );
     }
 }
-/// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
-/// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
-/// single i32 running sum of i32 products does not (integer sums are exact in any order).
-const DOT_I8_LANES: usize = 32;
-/// Integer dot product of int8 `x` with int8 weights `w` (stored as bytes): products summed in
-/// i32 (no overflow: |x w| <= 2^14 and rows are far shorter than 2^31 / 2^14).
+use tinylidar_runtime::kernels;
+/// Output channels per block of `kernels::dot_block` (how the weights were packed).
+const CHANNEL_BLOCK: usize = 8;
+const _: () = assert!(CHANNEL_BLOCK == kernels::M0_CHANNEL_BLOCK);
+/// The accumulator up to which the compiler checked that each split channel saturates; the
+/// runtime's `kernels::ReluChannel` must split at the same.
+const _: () = assert!(kernels::SPLIT_ACC_MAX == 2097151);
+/// Stored activations and weights are `v + VALUE_OFFSET`, as a `u8`.
+const VALUE_OFFSET: i32 = 128;
+/// `v + 128` as a `u8` is `v`'s bits with the sign bit flipped.
+const SIGN_BIT: u8 = 0x80;
+/// An int8 value as the arena stores it.
 #[inline(always)]
-fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
-    let mut lanes = [0i32; DOT_I8_LANES];
-    let x_chunks = x.chunks_exact(DOT_I8_LANES);
-    let w_chunks = w.chunks_exact(DOT_I8_LANES);
-    let tail: i32 = x_chunks
-        .remainder()
-        .iter()
-        .zip(w_chunks.remainder())
-        .map(|(&a, &b)| a as i32 * b as i8 as i32)
-        .sum();
-    for (xs, ws) in x_chunks.zip(w_chunks) {
-        for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
-            *lane += (a as i16 * b as i8 as i16) as i32;
-        }
-    }
-    lanes.iter().sum::<i32>() + tail
+fn to_offset_binary(v: i8) -> u8 {
+    v as u8 ^ SIGN_BIT
 }
+/// A layer's input and output, `read_len` bytes from `read_at` and `write_len` from
+/// `write_at`, for regions that do not overlap (the plan's rule for layers not in place;
+/// each layer asserts its bounds at compile time).
+#[inline(always)]
+fn regions(
+    arena: &mut [u8; ARENA_BYTES],
+    read_at: usize,
+    read_len: usize,
+    write_at: usize,
+    write_len: usize,
+) -> (&[u8], &mut [u8]) {
+    if read_at < write_at {
+        let (low, high) = arena.split_at_mut(write_at);
+        (&low[read_at..read_at + read_len], &mut high[..write_len])
+    } else {
+        let (low, high) = arena.split_at_mut(read_at);
+        (&high[..read_len], &mut low[write_at..write_at + write_len])
+    }
+}
+/// The int8 value of a stored byte.
+#[inline(always)]
+fn from_offset_binary(stored: u8) -> i8 {
+    (stored ^ SIGN_BIT) as i8
+}
+use tinylidar_runtime::kernels::tiled;
+/// The blocks and groups the weights of the tiled layers were packed in.
+const _: () = assert!(tiled::LANES == 16 && tiled::GROUP == 4);
 /// Bits of each multiplier piece in [`SplitMultiplier`].
 const SPLIT_PIECE_BITS: u32 = 11;
 const SPLIT_PIECE_MASK: u32 = (1 << SPLIT_PIECE_BITS) - 1;

@@ -4,7 +4,7 @@
 //! - Input: 16 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 80; multiply-accumulates per inference: 171
 //! - RAM: 37 B of scratch (the caller's [`Scratch`]) + 64 B input + 8 B output (f32), + a 3 B row buffer on the stack
-//! - Flash: 201 B of constants plus code; the weight matrices (69 B) are in `model.weights.bin` (sha256 `2de4aebb1b0023852cac2d30387c54e19f195332098aa38ed5adcc5e75ebc742`), next to this file
+//! - Flash: 201 B of constants plus code; the weight matrices (328 B) are in `model.weights.bin` (sha256 `b317fb09d2314c2e8a67310c34fe988e7a88d6dd9754cffd5c2ab9861ca6eaa2`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 4.390946e-3, zero point 60, then tanh in f32
 //!
@@ -16,6 +16,13 @@
 //! (`(a*b + 2^30) / 2^31`, truncating division, negative products nudged by `1 - 2^30`) and the
 //! division by 2^n rounds to nearest with ties away from zero. ReLU is the clamp at the zero point.
 //!
+//! Kernels: tiled shape (64-bit cores). Activations are stored offset-binary (`u = x + 128` as a `u8`), weights
+//! int8 in blocks of 16 output channels and groups of 4 inputs; `sum(x w) = sum(u w) - 128 sum(w)`, the last
+//! term folded into the biases. Layers ending in the fused ReLU run `tinylidar_runtime::kernels::tiled::relu_rows`,
+//! tiles of 4 output rows x 16 channels with gemmlowp's requantization in 64-bit lanes (AVX-512 VNNI
+//! intrinsics when the build enables them, else their portable twin); the other layers run the blocked loops of
+//! the Cortex-M0 shape. The bits are those of the portable module.
+//!
 //! Layers:
 //!
 //! | layer | op | input | output | params | MACs | flash B | output scale | zero point | reads | writes | in place |
@@ -25,8 +32,8 @@
 //! | dense1 | Dense relu | 10 | 4 | 44 | 40 | 88 | 8.570717e-3 | -128 | 0..10 | 33..37 | no |
 //! | dense2 | Dense tanh | 4 | 2 | 10 | 8 | 32 | 4.390946e-3 | 60 | 33..37 | 0..2 | no |
 //!
-//! Uses `core` only: no heap, no std, no unsafe. Call [`predict`] with a scan and a [`Scratch`]
-//! the caller owns (a `static` cell on an MCU keeps it off a small stack).
+//! Uses `core` and `tinylidar_runtime::kernels` only: no heap, no std, no unsafe here. Call [`predict`]
+//! with a scan and a [`Scratch`] the caller owns (a `static` cell on an MCU keeps it off a small stack).
 #![forbid(unsafe_code)]
 #![allow(
     clippy::excessive_precision,
@@ -118,20 +125,23 @@ pub const SPEED_SCALE_MPS: f32 = 1.0;
 /// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
 pub const WEIGHTS_FILE: &str = "model.weights.bin";
 /// sha256 of [`WEIGHTS_FILE`]'s bytes.
-pub const WEIGHTS_SHA256: &str = "2de4aebb1b0023852cac2d30387c54e19f195332098aa38ed5adcc5e75ebc742";
+pub const WEIGHTS_SHA256: &str = "b317fb09d2314c2e8a67310c34fe988e7a88d6dd9754cffd5c2ab9861ca6eaa2";
 /// Bytes of [`WEIGHTS_FILE`].
-pub const WEIGHTS_LEN: usize = 69;
+pub const WEIGHTS_LEN: usize = 328;
+/// Bytes aligned to a cache line: every layer's weights start on one.
+#[repr(C, align(64))]
+struct CacheAligned([u8; WEIGHTS_LEN]);
 /// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
 /// flash. A file of another length does not compile.
-static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!("model.weights.bin");
+static WEIGHTS: CacheAligned = CacheAligned(*include_bytes!("model.weights.bin"));
 /// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
 const fn weights(at: usize, len: usize) -> &'static [u8] {
-    WEIGHTS.split_at(at).1.split_at(len).0
+    WEIGHTS.0.split_at(at).1.split_at(len).0
 }
 /// Working memory of [`predict`]: one arena; every layer's input and output offsets in it are
 /// fixed at compile time (see the layer table above).
 pub struct Scratch {
-    arena: [i8; ARENA_BYTES],
+    arena: [u8; ARENA_BYTES],
 }
 impl Scratch {
     /// Zeroed scratch; `const` so it can live in a `static`.
@@ -156,7 +166,7 @@ pub fn predict(
         .iter_mut()
         .zip(scan)
     {
-        *q = quantize_input(x);
+        *q = to_offset_binary(quantize_input(x));
     }
     let raw = run(&mut scratch.arena);
     let mut out = [0.0f32; OUTPUT_LEN];
@@ -171,7 +181,13 @@ pub fn predict_quantized(
     scan: &[i8; INPUT_LEN * INPUT_CHANNELS],
     scratch: &mut Scratch,
 ) -> [i8; OUTPUT_LEN] {
-    scratch.arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS].copy_from_slice(scan);
+    for (q, &x) in scratch
+        .arena[INPUT_AT..INPUT_AT + INPUT_LEN * INPUT_CHANNELS]
+        .iter_mut()
+        .zip(scan)
+    {
+        *q = to_offset_binary(x);
+    }
     run(&mut scratch.arena)
 }
 /// `clamp(round(x / INPUT_QUANT_SCALE) + INPUT_ZERO_POINT, -128, 127)`, rounding half away
@@ -195,13 +211,15 @@ pub fn output_q15(raw: &[i8; OUTPUT_LEN]) -> [i16; OUTPUT_LEN] {
     out
 }
 /// The layers in order, on the arena; returns the int8 outputs.
-fn run(arena: &mut [i8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
+fn run(arena: &mut [u8; ARENA_BYTES]) -> [i8; OUTPUT_LEN] {
     conv1(arena);
     conv2(arena);
     dense1(arena);
     dense2(arena);
     let mut raw = [0i8; OUTPUT_LEN];
-    raw.copy_from_slice(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]);
+    for (q, &stored) in raw.iter_mut().zip(&arena[OUTPUT_AT..OUTPUT_AT + OUTPUT_LEN]) {
+        *q = from_offset_binary(stored);
+    }
     raw
 }
 const CONV1_IN_LEN: usize = 16;
@@ -214,21 +232,24 @@ const CONV1_READ_AT: usize = 0;
 const CONV1_WRITE_AT: usize = 16;
 const CONV1_OUT_CHANNELS: usize = 3;
 const CONV1_ROW_LEN: usize = 3;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const CONV1_BLOCKS: usize = CONV1_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
 const CONV1_WEIGHT_AT: usize = 0;
 static CONV1_WEIGHT: &[u8] = weights(
     CONV1_WEIGHT_AT,
-    CONV1_OUT_CHANNELS * CONV1_ROW_LEN,
+    tiled::packed_len(CONV1_OUT_CHANNELS, CONV1_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [25008, -34576, 1581];
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const CONV1_BIAS: [i32; CONV1_OUT_CHANNELS] = [-1616, -528, 813];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV1_MULTIPLIER: [i32; CONV1_OUT_CHANNELS] = [1363577521, 1092432251, 1327477096];
 const CONV1_SHIFT: [i32; CONV1_OUT_CHANNELS] = [-7, -7, -7];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static CONV1_SPLIT_MULTIPLIER: [SplitMultiplier; CONV1_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static CONV1_CHANNELS: [tiled::ChannelBlock; CONV1_BLOCKS] = tiled::channel_blocks(
+    &CONV1_BIAS,
     &CONV1_MULTIPLIER,
     &CONV1_SHIFT,
 );
@@ -237,6 +258,11 @@ const CONV1_OUTPUT_ZERO_POINT: i32 = -128;
 const CONV1_CLAMP_MIN: i32 = -128;
 const CONV1_CLAMP_MAX: i32 = 127;
 const _: () = assert!(
+    CONV1_OUTPUT_ZERO_POINT == i8::MIN as i32 && CONV1_CLAMP_MIN == i8::MIN as i32 &&
+    CONV1_CLAMP_MAX == i8::MAX as i32
+);
+const _: () = assert!(CONV1_ROW_LEN == CONV1_KERNEL * CONV1_IN_CHANNELS);
+const _: () = assert!(
     (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
     CONV1_IN_LEN
 );
@@ -244,26 +270,29 @@ const _: () = assert!(CONV1_READ_AT + CONV1_IN_LEN * CONV1_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV1_WRITE_AT + CONV1_OUT_LEN * CONV1_OUT_CHANNELS <= CONV1_READ_AT || CONV1_READ_AT
+    + CONV1_IN_LEN * CONV1_IN_CHANNELS <= CONV1_WRITE_AT
+);
 /// conv1: Conv1d 16x1 -> 7x3, k3 s2 d1, relu (ONNX node `conv_a`). Reads arena 0..16, writes 16..37.
-fn conv1(arena: &mut [i8; ARENA_BYTES]) {
-    for position in 0..CONV1_OUT_LEN {
-        let start = CONV1_READ_AT + position * CONV1_STRIDE * CONV1_IN_CHANNELS;
-        let mut row = [0i8; CONV1_OUT_CHANNELS];
-        let window = &arena[start..start + CONV1_KERNEL * CONV1_IN_CHANNELS];
-        for (c, y) in row.iter_mut().enumerate() {
-            let acc = CONV1_BIAS[c]
-                + dot_i8(window, &CONV1_WEIGHT[c * CONV1_ROW_LEN..][..CONV1_ROW_LEN]);
-            *y = requantize_split(
-                acc,
-                &CONV1_SPLIT_MULTIPLIER[c],
-                CONV1_OUTPUT_ZERO_POINT,
-                CONV1_CLAMP_MIN,
-                CONV1_CLAMP_MAX,
-            );
-        }
-        let at = CONV1_WRITE_AT + position * CONV1_OUT_CHANNELS;
-        arena[at..at + CONV1_OUT_CHANNELS].copy_from_slice(&row);
-    }
+fn conv1(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, output) = regions(
+        arena,
+        CONV1_READ_AT,
+        CONV1_IN_LEN * CONV1_IN_CHANNELS,
+        CONV1_WRITE_AT,
+        CONV1_OUT_LEN * CONV1_OUT_CHANNELS,
+    );
+    tiled::relu_rows(
+        input,
+        CONV1_OUT_LEN,
+        CONV1_STRIDE * CONV1_IN_CHANNELS,
+        CONV1_ROW_LEN,
+        CONV1_WEIGHT,
+        &CONV1_CHANNELS,
+        output,
+        CONV1_OUT_CHANNELS,
+    );
 }
 const CONV2_IN_LEN: usize = 7;
 const CONV2_IN_CHANNELS: usize = 3;
@@ -275,15 +304,18 @@ const CONV2_READ_AT: usize = 16;
 const CONV2_WRITE_AT: usize = 0;
 const CONV2_OUT_CHANNELS: usize = 2;
 const CONV2_ROW_LEN: usize = 6;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const CONV2_WEIGHT_AT: usize = 9;
+/// Output channels of the narrower last block.
+const CONV2_LAST_LANES: usize = 2;
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
+const CONV2_WEIGHT_AT: usize = 64;
 static CONV2_WEIGHT: &[u8] = weights(
     CONV2_WEIGHT_AT,
     CONV2_OUT_CHANNELS * CONV2_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [40390, 7103];
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
+static CONV2_BIAS: [i32; CONV2_OUT_CHANNELS] = [-5178, 4671];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const CONV2_MULTIPLIER: [i32; CONV2_OUT_CHANNELS] = [1179886168, 1426736341];
 const CONV2_SHIFT: [i32; CONV2_OUT_CHANNELS] = [-7, -7];
@@ -297,6 +329,7 @@ const CONV2_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const CONV2_CLAMP_MIN: i32 = -128;
 const CONV2_CLAMP_MAX: i32 = 127;
+const _: () = assert!(CONV2_ROW_LEN == CONV2_KERNEL * CONV2_IN_CHANNELS);
 const _: () = assert!(
     (CONV2_OUT_LEN - 1) * CONV2_STRIDE + (CONV2_KERNEL - 1) * CONV2_DILATION <
     CONV2_IN_LEN
@@ -305,30 +338,47 @@ const _: () = assert!(CONV2_READ_AT + CONV2_IN_LEN * CONV2_IN_CHANNELS <= ARENA_
 const _: () = assert!(
     CONV2_WRITE_AT + CONV2_OUT_LEN * CONV2_OUT_CHANNELS <= ARENA_BYTES
 );
+const _: () = assert!(
+    CONV2_WRITE_AT + CONV2_OUT_LEN * CONV2_OUT_CHANNELS <= CONV2_READ_AT || CONV2_READ_AT
+    + CONV2_IN_LEN * CONV2_IN_CHANNELS <= CONV2_WRITE_AT
+);
 /// conv2: Conv1d 7x3 -> 5x2, k2 s1 d2, relu (ONNX node `conv_b`). Reads arena 16..37, writes 0..10.
-fn conv2(arena: &mut [i8; ARENA_BYTES]) {
-    for position in 0..CONV2_OUT_LEN {
-        let start = CONV2_READ_AT + position * CONV2_STRIDE * CONV2_IN_CHANNELS;
-        let mut row = [0i8; CONV2_OUT_CHANNELS];
-        for (c, y) in row.iter_mut().enumerate() {
-            let mut acc = CONV2_BIAS[c];
-            for (tap, taps) in CONV2_WEIGHT[c * CONV2_ROW_LEN..][..CONV2_ROW_LEN]
-                .chunks_exact(CONV2_IN_CHANNELS)
-                .enumerate()
-            {
-                let at = start + tap * CONV2_DILATION * CONV2_IN_CHANNELS;
-                acc += dot_i8(&arena[at..at + CONV2_IN_CHANNELS], taps);
-            }
-            *y = requantize_split(
-                acc,
-                &CONV2_SPLIT_MULTIPLIER[c],
-                CONV2_OUTPUT_ZERO_POINT,
-                CONV2_CLAMP_MIN,
-                CONV2_CLAMP_MAX,
+fn conv2(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, output) = regions(
+        arena,
+        CONV2_READ_AT,
+        CONV2_IN_LEN * CONV2_IN_CHANNELS,
+        CONV2_WRITE_AT,
+        CONV2_OUT_LEN * CONV2_OUT_CHANNELS,
+    );
+    for (position, outputs) in output.chunks_exact_mut(CONV2_OUT_CHANNELS).enumerate() {
+        let start = position * CONV2_STRIDE * CONV2_IN_CHANNELS;
+        let mut gathered = [0u8; CONV2_ROW_LEN];
+        for (tap, taps) in gathered.chunks_exact_mut(CONV2_IN_CHANNELS).enumerate() {
+            let at = start + tap * CONV2_DILATION * CONV2_IN_CHANNELS;
+            taps.copy_from_slice(&input[at..at + CONV2_IN_CHANNELS]);
+        }
+        let window = &gathered[..];
+        let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+        let mut last_sums = [0i32; CONV2_LAST_LANES];
+        kernels::dot_block(window, CONV2_WEIGHT, &mut last_sums);
+        for (((y, sum), bias), split) in outputs
+            .iter_mut()
+            .zip(&last_sums)
+            .zip(CONV2_BIAS.iter())
+            .zip(CONV2_SPLIT_MULTIPLIER.iter())
+        {
+            let acc = bias + sum - input_offset;
+            *y = to_offset_binary(
+                requantize_split(
+                    acc,
+                    split,
+                    CONV2_OUTPUT_ZERO_POINT,
+                    CONV2_CLAMP_MIN,
+                    CONV2_CLAMP_MAX,
+                ),
             );
         }
-        let at = CONV2_WRITE_AT + position * CONV2_OUT_CHANNELS;
-        arena[at..at + CONV2_OUT_CHANNELS].copy_from_slice(&row);
     }
 }
 const DENSE1_IN_FEATURES: usize = 10;
@@ -336,23 +386,26 @@ const DENSE1_READ_AT: usize = 0;
 const DENSE1_WRITE_AT: usize = 33;
 const DENSE1_OUT_CHANNELS: usize = 4;
 const DENSE1_ROW_LEN: usize = 10;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const DENSE1_WEIGHT_AT: usize = 21;
+/// Blocks of `tiled::LANES` output channels (the last one zero-padded).
+const DENSE1_BLOCKS: usize = DENSE1_OUT_CHANNELS.div_ceil(tiled::LANES);
+/// Byte offset of the weights in [`WEIGHTS`]: int8, symmetric per output channel, packed
+/// `[group][block][lane][tiled::GROUP]` (zero past the row and the channels).
+const DENSE1_WEIGHT_AT: usize = 128;
 static DENSE1_WEIGHT: &[u8] = weights(
     DENSE1_WEIGHT_AT,
-    DENSE1_OUT_CHANNELS * DENSE1_ROW_LEN,
+    tiled::packed_len(DENSE1_OUT_CHANNELS, DENSE1_ROW_LEN),
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [11621, 28539, -4696, 27516];
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `128 * sum(w[c])` (the inputs' offset).
+const DENSE1_BIAS: [i32; DENSE1_OUT_CHANNELS] = [1509, -2949, -600, 380];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE1_MULTIPLIER: [i32; DENSE1_OUT_CHANNELS] = [
     1242221316, 1191091378, 1118445851, 1187966787,
 ];
 const DENSE1_SHIFT: [i32; DENSE1_OUT_CHANNELS] = [-6, -6, -6, -6];
-/// The same, in pieces for 32-bit arithmetic (every channel saturates int8 at
-/// [`SPLIT_ACC_MAX`], which the compiler checked).
-static DENSE1_SPLIT_MULTIPLIER: [SplitMultiplier; DENSE1_OUT_CHANNELS] = split_multipliers(
+/// Bias and requantization per block of channels as the kernel loads them.
+static DENSE1_CHANNELS: [tiled::ChannelBlock; DENSE1_BLOCKS] = tiled::channel_blocks(
+    &DENSE1_BIAS,
     &DENSE1_MULTIPLIER,
     &DENSE1_SHIFT,
 );
@@ -360,6 +413,10 @@ const DENSE1_OUTPUT_ZERO_POINT: i32 = -128;
 /// Output clamp: the fused ReLU (the zero point) and int8's top.
 const DENSE1_CLAMP_MIN: i32 = -128;
 const DENSE1_CLAMP_MAX: i32 = 127;
+const _: () = assert!(
+    DENSE1_OUTPUT_ZERO_POINT == i8::MIN as i32 && DENSE1_CLAMP_MIN == i8::MIN as i32 &&
+    DENSE1_CLAMP_MAX == i8::MAX as i32
+);
 const _: () = assert!(DENSE1_ROW_LEN == DENSE1_IN_FEATURES);
 const _: () = assert!(
     DENSE1_READ_AT + DENSE1_IN_FEATURES <= ARENA_BYTES && DENSE1_WRITE_AT +
@@ -370,36 +427,42 @@ const _: () = assert!(
     DENSE1_IN_FEATURES <= DENSE1_WRITE_AT
 );
 /// dense1: Dense 10 -> 4, relu (ONNX node `fc_a`). Reads arena 0..10, writes 33..37.
-fn dense1(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE1_OUT_CHANNELS {
-        let acc = DENSE1_BIAS[c]
-            + dot_i8(
-                &arena[DENSE1_READ_AT..DENSE1_READ_AT + DENSE1_IN_FEATURES],
-                &DENSE1_WEIGHT[c * DENSE1_ROW_LEN..][..DENSE1_ROW_LEN],
-            );
-        arena[DENSE1_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE1_SPLIT_MULTIPLIER[c],
-            DENSE1_OUTPUT_ZERO_POINT,
-            DENSE1_CLAMP_MIN,
-            DENSE1_CLAMP_MAX,
-        );
-    }
+fn dense1(arena: &mut [u8; ARENA_BYTES]) {
+    let (input, outputs) = regions(
+        arena,
+        DENSE1_READ_AT,
+        DENSE1_IN_FEATURES,
+        DENSE1_WRITE_AT,
+        DENSE1_OUT_CHANNELS,
+    );
+    tiled::relu_rows(
+        input,
+        1,
+        DENSE1_ROW_LEN,
+        DENSE1_ROW_LEN,
+        DENSE1_WEIGHT,
+        &DENSE1_CHANNELS,
+        outputs,
+        DENSE1_OUT_CHANNELS,
+    );
 }
 const DENSE2_IN_FEATURES: usize = 4;
 const DENSE2_READ_AT: usize = 33;
 const DENSE2_WRITE_AT: usize = 0;
 const DENSE2_OUT_CHANNELS: usize = 2;
 const DENSE2_ROW_LEN: usize = 4;
-/// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][row]` int8 (read `w as i8`),
-/// symmetric per output channel.
-const DENSE2_WEIGHT_AT: usize = 61;
+/// Output channels of the narrower last block.
+const DENSE2_LAST_LANES: usize = 2;
+/// Byte offset of the weights in [`WEIGHTS`]: offset-binary (`w + VALUE_OFFSET`), symmetric per
+/// output channel, in blocks of [`CHANNEL_BLOCK`] output channels, `[row][lane]` inside a block.
+const DENSE2_WEIGHT_AT: usize = 320;
 static DENSE2_WEIGHT: &[u8] = weights(
     DENSE2_WEIGHT_AT,
     DENSE2_OUT_CHANNELS * DENSE2_ROW_LEN,
 );
-/// int32 biases at scale s_in * s_w[c], the input zero point folded in.
-static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [-8157, -34724];
+/// int32 biases at scale s_in * s_w[c], the input zero point folded in, minus
+/// `VALUE_OFFSET * sum(w[c])` (the weights' offset).
+static DENSE2_BIAS: [i32; DENSE2_OUT_CHANNELS] = [9891, 4572];
 /// Requantization multipliers (Q31) and shifts per output channel: s_in s_w[c] / s_out.
 const DENSE2_MULTIPLIER: [i32; DENSE2_OUT_CHANNELS] = [2087090591, 1888429472];
 const DENSE2_SHIFT: [i32; DENSE2_OUT_CHANNELS] = [-7, -7];
@@ -423,46 +486,78 @@ const _: () = assert!(
     DENSE2_IN_FEATURES <= DENSE2_WRITE_AT
 );
 /// dense2: Dense 4 -> 2, tanh (ONNX node `fc_b`). Reads arena 33..37, writes 0..2.
-fn dense2(arena: &mut [i8; ARENA_BYTES]) {
-    for c in 0..DENSE2_OUT_CHANNELS {
-        let acc = DENSE2_BIAS[c]
-            + dot_i8(
-                &arena[DENSE2_READ_AT..DENSE2_READ_AT + DENSE2_IN_FEATURES],
-                &DENSE2_WEIGHT[c * DENSE2_ROW_LEN..][..DENSE2_ROW_LEN],
-            );
-        arena[DENSE2_WRITE_AT + c] = requantize_split(
-            acc,
-            &DENSE2_SPLIT_MULTIPLIER[c],
-            DENSE2_OUTPUT_ZERO_POINT,
-            DENSE2_CLAMP_MIN,
-            DENSE2_CLAMP_MAX,
+fn dense2(arena: &mut [u8; ARENA_BYTES]) {
+    let (window, outputs) = regions(
+        arena,
+        DENSE2_READ_AT,
+        DENSE2_IN_FEATURES,
+        DENSE2_WRITE_AT,
+        DENSE2_OUT_CHANNELS,
+    );
+    let input_offset = VALUE_OFFSET * kernels::sum_u8(window);
+    let mut last_sums = [0i32; DENSE2_LAST_LANES];
+    kernels::dot_block(window, DENSE2_WEIGHT, &mut last_sums);
+    for (((y, sum), bias), split) in outputs
+        .iter_mut()
+        .zip(&last_sums)
+        .zip(DENSE2_BIAS.iter())
+        .zip(DENSE2_SPLIT_MULTIPLIER.iter())
+    {
+        let acc = bias + sum - input_offset;
+        *y = to_offset_binary(
+            requantize_split(
+                acc,
+                split,
+                DENSE2_OUTPUT_ZERO_POINT,
+                DENSE2_CLAMP_MIN,
+                DENSE2_CLAMP_MAX,
+            ),
         );
     }
 }
-/// Lanes of partial sums in [`dot_i8`]. Products are formed in i16 (|x w| <= 128 * 128 fits)
-/// and summed in independent i32 lanes: that shape vectorises on baseline SSE2 / NEON, where a
-/// single i32 running sum of i32 products does not (integer sums are exact in any order).
-const DOT_I8_LANES: usize = 32;
-/// Integer dot product of int8 `x` with int8 weights `w` (stored as bytes): products summed in
-/// i32 (no overflow: |x w| <= 2^14 and rows are far shorter than 2^31 / 2^14).
+use tinylidar_runtime::kernels;
+/// Output channels per block of `kernels::dot_block` (how the weights were packed).
+const CHANNEL_BLOCK: usize = 8;
+const _: () = assert!(CHANNEL_BLOCK == kernels::M0_CHANNEL_BLOCK);
+/// The accumulator up to which the compiler checked that each split channel saturates; the
+/// runtime's `kernels::ReluChannel` must split at the same.
+const _: () = assert!(kernels::SPLIT_ACC_MAX == 2097151);
+/// Stored activations and weights are `v + VALUE_OFFSET`, as a `u8`.
+const VALUE_OFFSET: i32 = 128;
+/// `v + 128` as a `u8` is `v`'s bits with the sign bit flipped.
+const SIGN_BIT: u8 = 0x80;
+/// An int8 value as the arena stores it.
 #[inline(always)]
-fn dot_i8(x: &[i8], w: &[u8]) -> i32 {
-    let mut lanes = [0i32; DOT_I8_LANES];
-    let x_chunks = x.chunks_exact(DOT_I8_LANES);
-    let w_chunks = w.chunks_exact(DOT_I8_LANES);
-    let tail: i32 = x_chunks
-        .remainder()
-        .iter()
-        .zip(w_chunks.remainder())
-        .map(|(&a, &b)| a as i32 * b as i8 as i32)
-        .sum();
-    for (xs, ws) in x_chunks.zip(w_chunks) {
-        for ((lane, &a), &b) in lanes.iter_mut().zip(xs).zip(ws) {
-            *lane += (a as i16 * b as i8 as i16) as i32;
-        }
-    }
-    lanes.iter().sum::<i32>() + tail
+fn to_offset_binary(v: i8) -> u8 {
+    v as u8 ^ SIGN_BIT
 }
+/// A layer's input and output, `read_len` bytes from `read_at` and `write_len` from
+/// `write_at`, for regions that do not overlap (the plan's rule for layers not in place;
+/// each layer asserts its bounds at compile time).
+#[inline(always)]
+fn regions(
+    arena: &mut [u8; ARENA_BYTES],
+    read_at: usize,
+    read_len: usize,
+    write_at: usize,
+    write_len: usize,
+) -> (&[u8], &mut [u8]) {
+    if read_at < write_at {
+        let (low, high) = arena.split_at_mut(write_at);
+        (&low[read_at..read_at + read_len], &mut high[..write_len])
+    } else {
+        let (low, high) = arena.split_at_mut(read_at);
+        (&high[..read_len], &mut low[write_at..write_at + write_len])
+    }
+}
+/// The int8 value of a stored byte.
+#[inline(always)]
+fn from_offset_binary(stored: u8) -> i8 {
+    (stored ^ SIGN_BIT) as i8
+}
+use tinylidar_runtime::kernels::tiled;
+/// The blocks and groups the weights of the tiled layers were packed in.
+const _: () = assert!(tiled::LANES == 16 && tiled::GROUP == 4);
 /// Bits of each multiplier piece in [`SplitMultiplier`].
 const SPLIT_PIECE_BITS: u32 = 11;
 const SPLIT_PIECE_MASK: u32 = (1 << SPLIT_PIECE_BITS) - 1;
