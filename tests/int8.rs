@@ -115,15 +115,23 @@ fn tiled_int8_is_bit_exact_with_the_reference_interpreter_on_every_recorded_scan
 }
 
 /// Inputs the recorded scans never contain still quantize identically: out-of-range, negative,
-/// huge, infinite, NaN, and values exactly halfway between two codes.
+/// huge, infinite, NaN, values exactly halfway between two codes and their float neighbours, and
+/// a sweep over the f32 bit patterns. For the portable modules and the tiled ones, whose quantizer
+/// rounds without a float-to-int conversion.
 #[test]
 fn generated_input_quantization_matches_the_reference_on_edge_values() {
-    for model in models::INT8_MODELS {
-        let graph = &calibrated(model).graph;
+    for model in models::INT8_MODELS.iter().chain(models::TILED_MODELS) {
+        let graph = &calibrated(CompiledInt8Model::named(model.name).expect("the portable module")).graph;
         let s = graph.input.scale;
         let mut values = vec![0.0, -0.0, -1.0, 10.0, 10.5, 1e6, -1e6, 3e9, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, f32::MIN_POSITIVE];
         values.extend((0..=255).map(|k| (k as f32 + 0.5) * s));
         values.extend((0..2000).map(|k| k as f32 * 0.005 - 0.5));
+        // Ties of the quotient (k / 2 codes) in and beyond the int8 range, and the floats next to them.
+        for k in -2400..=2400 {
+            let tie = k as f32 * 0.5 * s;
+            values.extend([tie, f32::from_bits(tie.to_bits().wrapping_add(1)), f32::from_bits(tie.to_bits().wrapping_sub(1))]);
+        }
+        values.extend((0..=u32::MAX).step_by(65_537).map(f32::from_bits));
         for v in values {
             assert_eq!((model.quantize_input)(v), graph.input.quantize(v), "{}: quantize({v})", model.name);
         }

@@ -530,6 +530,7 @@ pub(super) fn emit_requantization(layer: &QLayer, name: &str) -> Result<(TokenSt
 }
 
 fn emit_fixed_point(gemmlowp: bool, split: bool, kernels: Kernels) -> TokenStream {
+    let rounding = emit_input_rounding(kernels);
     let gemmlowp = gemmlowp.then(emit_gemmlowp);
     let split = split.then(emit_split);
     let dot = match kernels {
@@ -545,7 +546,37 @@ fn emit_fixed_point(gemmlowp: bool, split: bool, kernels: Kernels) -> TokenStrea
 
         #gemmlowp
         #split
+        #rounding
+    }
+}
 
+/// The input quantizer's rounding: truncation and the fractional part (any core), or, in the tiled
+/// shape, a form without float-to-int conversions, which LLVM does not vectorise (it converts one
+/// value at a time, a third of the L model's time on an AVX-512 host).
+fn emit_input_rounding(kernels: Kernels) -> TokenStream {
+    if kernels == Kernels::Tiled {
+        return quote! {
+            /// Quotients beyond this saturate the int8 code whatever the zero point; clamping to it
+            /// keeps [`ROUNDING_MAGIC`]'s trick exact.
+            const QUOTIENT_LIMIT: f32 = 1024.0;
+            /// 1.5 * 2^23: `v + ROUNDING_MAGIC` has `v` rounded to the nearest integer (ties to even) in
+            /// its low mantissa bits, for `|v| <= QUOTIENT_LIMIT`.
+            const ROUNDING_MAGIC: f32 = 12582912.0;
+
+            /// Round half away from zero without std and without a float-to-int conversion: round to
+            /// nearest (ties to even) by [`ROUNDING_MAGIC`], read the integer from the bits, and move
+            /// the ties the wrong way. NaN gives 0; beyond +-[`QUOTIENT_LIMIT`] the limit.
+            #[inline(always)]
+            fn round_half_away_from_zero(v: f32) -> i32 {
+                let v = if v.is_nan() { 0.0 } else { v.clamp(-QUOTIENT_LIMIT, QUOTIENT_LIMIT) };
+                let shifted = v + ROUNDING_MAGIC;
+                let nearest = shifted.to_bits() as i32 - ROUNDING_MAGIC.to_bits() as i32;
+                let tie = v - (shifted - ROUNDING_MAGIC);
+                nearest + (tie == 0.5 && v > 0.0) as i32 - (tie == -0.5 && v < 0.0) as i32
+            }
+        };
+    }
+    quote! {
         /// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
         /// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
         fn round_half_away_from_zero(v: f32) -> i32 {

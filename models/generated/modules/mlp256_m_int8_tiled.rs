@@ -674,18 +674,22 @@ fn requantize_split(
     let y = if negative { zero_point - scaled } else { zero_point + scaled };
     (if y < min { min } else if y > max { max } else { y }) as i8
 }
-/// Round half away from zero without std (`f32::round` lives in std): truncate, then look at
-/// the exact fractional part. Saturates beyond the i32 range; NaN gives 0.
+/// Quotients beyond this saturate the int8 code whatever the zero point; clamping to it
+/// keeps [`ROUNDING_MAGIC`]'s trick exact.
+const QUOTIENT_LIMIT: f32 = 1024.0;
+/// 1.5 * 2^23: `v + ROUNDING_MAGIC` has `v` rounded to the nearest integer (ties to even) in
+/// its low mantissa bits, for `|v| <= QUOTIENT_LIMIT`.
+const ROUNDING_MAGIC: f32 = 12582912.0;
+/// Round half away from zero without std and without a float-to-int conversion: round to
+/// nearest (ties to even) by [`ROUNDING_MAGIC`], read the integer from the bits, and move
+/// the ties the wrong way. NaN gives 0; beyond +-[`QUOTIENT_LIMIT`] the limit.
+#[inline(always)]
 fn round_half_away_from_zero(v: f32) -> i32 {
-    let truncated = v as i32;
-    let fraction = v - truncated as f32;
-    if fraction >= 0.5 {
-        truncated.saturating_add(1)
-    } else if fraction <= -0.5 {
-        truncated.saturating_sub(1)
-    } else {
-        truncated
-    }
+    let v = if v.is_nan() { 0.0 } else { v.clamp(-QUOTIENT_LIMIT, QUOTIENT_LIMIT) };
+    let shifted = v + ROUNDING_MAGIC;
+    let nearest = shifted.to_bits() as i32 - ROUNDING_MAGIC.to_bits() as i32;
+    let tie = v - (shifted - ROUNDING_MAGIC);
+    nearest + (tie == 0.5 && v > 0.0) as i32 - (tie == -0.5 && v < 0.0) as i32
 }
 /// Beyond this |x|, tanh(x) rounds to +-1 in f32 (1 - tanh(9) = 3e-8 < half an ulp of 1).
 const TANH_SATURATION: f32 = 9.0;
