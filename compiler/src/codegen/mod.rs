@@ -196,7 +196,14 @@ pub fn generate(plan: &Plan, report: &Report, options: &Options) -> Result<Modul
     };
     let calls_runtime = matches!(plan, Plan::Int8(_)) && options.kernels != Kernels::Portable;
     let sha256 = helpers::sha256_hex(&weights.bytes);
-    let header = emit_header(report, &names, &notes, &weights_file_name(&name), weights.bytes.len(), &sha256, calls_runtime);
+    // The tiled shape pads its packed weights (blocks of 16 channels, groups of 4 inputs, 64-byte
+    // alignment); the header's flash figure counts the padding too.
+    let padding = match plan {
+        Plan::Int8(p) => weights.bytes.len().saturating_sub(p.graph.layers.iter().map(|l| l.weight.len()).sum()),
+        Plan::Fp32(_) => 0,
+    };
+    let weights_file = WeightsFileFacts { name: weights_file_name(&name), len: weights.bytes.len(), sha256: sha256.clone(), padding };
+    let header = emit_header(report, &names, &notes, &weights_file, calls_runtime);
     let common = emit_model_consts(plan.source(), report);
     let metadata = emit_metadata(plan.metadata());
     let aligned = matches!(plan, Plan::Int8(_)) && options.kernels == Kernels::Tiled;
@@ -266,7 +273,16 @@ pub(crate) fn doc_lines(lines: &[String]) -> TokenStream {
 }
 
 /// The `//!` header: what the module is, from the report, plus the precision's own notes.
-fn emit_header(report: &Report, names: &[String], notes: &[String], weights_file: &str, weights_len: usize, sha256: &str, calls_runtime: bool) -> TokenStream {
+/// What the header says about the weights file.
+struct WeightsFileFacts {
+    name: String,
+    len: usize,
+    sha256: String,
+    /// Zero bytes of the kernel's packing in it (the tiled shape's blocks, groups and alignment).
+    padding: usize,
+}
+
+fn emit_header(report: &Report, names: &[String], notes: &[String], weights_file: &WeightsFileFacts, calls_runtime: bool) -> TokenStream {
     use crate::report::thousands;
     let mut lines = vec![
         format!("{} compiled to {} by tinylidar-compile {}: do not edit by hand.", report.model, report.precision, env!("CARGO_PKG_VERSION")),
@@ -285,9 +301,12 @@ fn emit_header(report: &Report, names: &[String], notes: &[String], weights_file
             report.quantization.as_ref().map_or(String::new(), |q| format!(", + a {} B row buffer on the stack", q.row_buffer_bytes))
         ),
         format!(
-            "- Flash: {} B of constants plus code; the weight matrices ({} B) are in `{weights_file}` (sha256 `{sha256}`), next to this file",
-            thousands(report.weight_bytes),
-            thousands(weights_len)
+            "- Flash: {} B of constants plus code; the weight matrices ({} B{}) are in `{}` (sha256 `{}`), next to this file",
+            thousands(report.weight_bytes + weights_file.padding),
+            thousands(weights_file.len),
+            if weights_file.padding > 0 { format!(", {} B of them the zero padding of the kernel's packing", thousands(weights_file.padding)) } else { String::new() },
+            weights_file.name,
+            weights_file.sha256
         ),
     ];
     lines.extend(notes.iter().cloned());

@@ -4,7 +4,7 @@
 //! - Input: 1081 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 343,298; multiply-accumulates per inference: 342,784
 //! - RAM: 1,337 B of scratch (the caller's [`Scratch`]) + 4324 B input + 8 B output (f32), + a 0 B row buffer on the stack
-//! - Flash: 348,952 B of constants plus code; the weight matrices (343,552 B) are in `mlp256_l_int8_tiled.weights.bin` (sha256 `90a78b89a1861614b2a2b9faae9b928286b6df1b6244e2dfb6d44ad0fb083ef6`), next to this file
+//! - Flash: 349,720 B of constants plus code; the weight matrices (343,552 B, 768 B of them the zero padding of the kernel's packing) are in `mlp256_l_int8_tiled.weights.bin` (sha256 `90a78b89a1861614b2a2b9faae9b928286b6df1b6244e2dfb6d44ad0fb083ef6`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 9.215428e-3, zero point -76, then tanh in f32
 //!

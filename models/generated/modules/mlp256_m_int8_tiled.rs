@@ -4,7 +4,7 @@
 //! - Input: 541 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 205,058; multiply-accumulates per inference: 204,544
 //! - RAM: 797 B of scratch (the caller's [`Scratch`]) + 2164 B input + 8 B output (f32), + a 0 B row buffer on the stack
-//! - Flash: 210,712 B of constants plus code; the weight matrices (205,312 B) are in `mlp256_m_int8_tiled.weights.bin` (sha256 `ab4dfbc10c0cfb048b4597bf770b29d3da361b2de905b39704d81d9cc84d2af8`), next to this file
+//! - Flash: 211,480 B of constants plus code; the weight matrices (205,312 B, 768 B of them the zero padding of the kernel's packing) are in `mlp256_m_int8_tiled.weights.bin` (sha256 `ab4dfbc10c0cfb048b4597bf770b29d3da361b2de905b39704d81d9cc84d2af8`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 1.0640833e-2, zero point -59, then tanh in f32
 //!

@@ -4,7 +4,7 @@
 //! - Input: 271 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 135,938; multiply-accumulates per inference: 135,424
 //! - RAM: 527 B of scratch (the caller's [`Scratch`]) + 1084 B input + 8 B output (f32), + a 0 B row buffer on the stack
-//! - Flash: 141,592 B of constants plus code; the weight matrices (135,680 B) are in `mlp256_s_int8_tiled.weights.bin` (sha256 `538d7737faba9e378487adf3f38c6f996c4dd41b18547fdb02c90a217f7b84fe`), next to this file
+//! - Flash: 141,848 B of constants plus code; the weight matrices (135,680 B, 256 B of them the zero padding of the kernel's packing) are in `mlp256_s_int8_tiled.weights.bin` (sha256 `538d7737faba9e378487adf3f38c6f996c4dd41b18547fdb02c90a217f7b84fe`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: percentile 99.99 + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 1.1414872e-2, zero point -70, then tanh in f32
 //!

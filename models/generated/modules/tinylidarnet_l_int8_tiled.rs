@@ -4,7 +4,7 @@
 //! - Input: 1081 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 220,686; multiply-accumulates per inference: 1,546,960
 //! - RAM: 7,513 B of scratch (the caller's [`Scratch`]) + 4324 B input + 8 B output (f32), + a 64 B row buffer on the stack
-//! - Flash: 225,064 B of constants plus code; the weight matrices (245,972 B) are in `tinylidarnet_l_int8_tiled.weights.bin` (sha256 `4db386fa4aae7779ea7851cbad3d95db34120d20bd144e433def0653604e1c71`), next to this file
+//! - Flash: 250,748 B of constants plus code; the weight matrices (245,972 B, 25,684 B of them the zero padding of the kernel's packing) are in `tinylidarnet_l_int8_tiled.weights.bin` (sha256 `4db386fa4aae7779ea7851cbad3d95db34120d20bd144e433def0653604e1c71`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: percentile 99.99 + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 9.420925e-3, zero point -87, then tanh in f32
 //!

@@ -4,7 +4,7 @@
 //! - Input: 541 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 111,886; multiply-accumulates per inference: 687,680
 //! - RAM: 3,733 B of scratch (the caller's [`Scratch`]) + 2164 B input + 8 B output (f32), + a 64 B row buffer on the stack
-//! - Flash: 116,264 B of constants plus code; the weight matrices (124,116 B) are in `tinylidarnet_m_int8_tiled.weights.bin` (sha256 `5d9911826eb1b616bf6b56242ea9fd72a4840bbede8b53e885e8babf0501cb25`), next to this file
+//! - Flash: 128,892 B of constants plus code; the weight matrices (124,116 B, 12,628 B of them the zero padding of the kernel's packing) are in `tinylidarnet_m_int8_tiled.weights.bin` (sha256 `5d9911826eb1b616bf6b56242ea9fd72a4840bbede8b53e885e8babf0501cb25`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 8.993305e-3, zero point -88, then tanh in f32
 //!

@@ -4,7 +4,7 @@
 //! - Input: 271 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 54,286; multiply-accumulates per inference: 240,752
 //! - RAM: 1,855 B of scratch (the caller's [`Scratch`]) + 1084 B input + 8 B output (f32), + a 64 B row buffer on the stack
-//! - Flash: 58,664 B of constants plus code; the weight matrices (59,604 B) are in `tinylidarnet_s_int8_tiled.weights.bin` (sha256 `e4e96da45070b343da75dfa4b1b7cd054660d268cc30367c12e3c687732c938a`), next to this file
+//! - Flash: 64,380 B of constants plus code; the weight matrices (59,604 B, 5,716 B of them the zero padding of the kernel's packing) are in `tinylidarnet_s_int8_tiled.weights.bin` (sha256 `e4e96da45070b343da75dfa4b1b7cd054660d268cc30367c12e3c687732c938a`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 8.630887e-3, zero point -87, then tanh in f32
 //!

@@ -4,7 +4,7 @@
 //! - Input: 16 positions x 1 channels, channels-last (`[position][channel]`); output: 2 values
 //! - Parameters: 80; multiply-accumulates per inference: 171
 //! - RAM: 37 B of scratch (the caller's [`Scratch`]) + 64 B input + 8 B output (f32), + a 3 B row buffer on the stack
-//! - Flash: 201 B of constants plus code; the weight matrices (328 B) are in `model.weights.bin` (sha256 `b317fb09d2314c2e8a67310c34fe988e7a88d6dd9754cffd5c2ab9861ca6eaa2`), next to this file
+//! - Flash: 460 B of constants plus code; the weight matrices (328 B, 259 B of them the zero padding of the kernel's packing) are in `model.weights.bin` (sha256 `b317fb09d2314c2e8a67310c34fe988e7a88d6dd9754cffd5c2ab9861ca6eaa2`), next to this file
 //! - Input `scan` quantized `q = clamp(round(x / 3.9215688e-2) - 128, -128, 127)` (round half away from zero); output `controls`
 //! - Calibration: min/max + bias correction over 400 scans (bundled recorded scans); the output is int8 at scale 4.390946e-3, zero point 60, then tanh in f32
 //!
