@@ -2,9 +2,11 @@
 //! workspace's own test build does not make: x86-64 with AVX-512 VNNI (the kernel's intrinsics),
 //! and aarch64, cross-built twice (the baseline every Jetson runs, and `+dotprod`) and run under
 //! `qemu-aarch64`. Each build of `bench/native` runs every tiled module on every recorded scan
-//! (`--check`), and its int8 outputs must be the bytes the workspace's portable `<name>_int8`
-//! module gives in this process (which tests/int8.rs checks against the reference interpreter and
-//! tests/prequantized.rs against LiteRT and TFLM).
+//! (`--check`): its int8 outputs must be the bytes the workspace's portable `<name>_int8` module
+//! gives in this process (which tests/int8.rs checks against the reference interpreter and
+//! tests/prequantized.rs against LiteRT and TFLM), and its fp32 outputs (`<name>_tiled`) the bits
+//! the workspace's build of the same module gives (the kernel's portable twin, which
+//! tests/tract_agreement.rs holds against tract).
 //!
 //! Needs a CPU with AVX-512 VNNI, the `aarch64-unknown-linux-musl` target, `gcc-aarch64-linux-gnu`
 //! and `qemu-user` (`.ci/run` installs the last three). A target test: `cargo test --workspace
@@ -25,9 +27,10 @@ fn work_dir() -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join("native-kernels")
 }
 
-/// Writes every tiled model's quantized recorded scans to `dir/<name>.i8` and returns the portable
-/// module's outputs on them, per model.
-fn inputs_and_expected(dir: &Path) -> Vec<(&'static CompiledInt8Model, Vec<u8>)> {
+/// Writes every tiled model's quantized recorded scans to `dir/<name>.i8` and its float ones to
+/// `dir/<name>.f32`, and returns, per model, the portable int8 module's outputs on the first and the
+/// workspace build's tiled fp32 outputs (little-endian bytes) on the second.
+fn inputs_and_expected(dir: &Path) -> Vec<(&'static CompiledInt8Model, Vec<u8>, Vec<u8>)> {
     std::fs::create_dir_all(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
     models::TILED_MODELS
         .iter()
@@ -39,7 +42,13 @@ fn inputs_and_expected(dir: &Path) -> Vec<(&'static CompiledInt8Model, Vec<u8>)>
             let bytes: Vec<u8> = quantized.iter().flatten().map(|&q| q as u8).collect();
             std::fs::write(dir.join(format!("{}.i8", tiled.name)), bytes).expect("writing the inputs");
             let expected = quantized.iter().flat_map(|scan| portable.run_quantized(scan)).map(|q| q as u8).collect();
-            (tiled, expected)
+            // The tiled fp32 module: the workspace's build runs the kernel's portable twin, which
+            // tests/tract_agreement.rs holds against tract.
+            let floats: Vec<u8> = scans.iter().flatten().flat_map(|v| v.to_le_bytes()).collect();
+            std::fs::write(dir.join(format!("{}.f32", tiled.name)), floats).expect("writing the inputs");
+            let fp32 = models::TILED_FP32_MODELS.iter().find(|m| m.name.trim_end_matches("_tiled") == tiled.name).expect("the tiled fp32 module");
+            let expected_fp32 = scans.iter().flat_map(|scan| fp32.run(scan)).flat_map(f32::to_le_bytes).collect();
+            (tiled, expected, expected_fp32)
         })
         .collect()
 }
@@ -69,7 +78,7 @@ fn build(name: &str, target: Option<&str>, rustflags: &str) -> PathBuf {
 
 /// Runs the `--check` of `binary` (under `runner`, if any) in `dir` and compares every model's
 /// outputs with `expected`; returns the kernel the build reports.
-fn check(name: &str, runner: &[&str], binary: &Path, dir: &Path, expected: &[(&CompiledInt8Model, Vec<u8>)], arch: &str) -> String {
+fn check(name: &str, runner: &[&str], binary: &Path, dir: &Path, expected: &[(&CompiledInt8Model, Vec<u8>, Vec<u8>)], arch: &str) -> String {
     let mut command = match runner.split_first() {
         Some((program, args)) => {
             let mut c = Command::new(program);
@@ -81,14 +90,18 @@ fn check(name: &str, runner: &[&str], binary: &Path, dir: &Path, expected: &[(&C
     let output = command.arg("--check").arg(dir).output().unwrap_or_else(|e| panic!("running {name} ({runner:?}): {e}"));
     let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
     assert!(output.status.success(), "{name}: --check failed:\n{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
-    assert!(stdout.starts_with(&format!("{} tiled modules run", expected.len())), "{name}: {stdout}");
-    for (model, want) in expected {
-        let file = dir.join(format!("{}.{arch}.out", model.name));
-        let got = std::fs::read(&file).unwrap_or_else(|e| panic!("{name}: {}: {e}", file.display()));
-        assert_eq!(got.len(), want.len(), "{name}, {}: output length", model.name);
-        let differing = got.chunks(model.output_len).zip(want.chunks(model.output_len)).filter(|(g, w)| g != w).count();
-        assert_eq!(differing, 0, "{name}, {}: {differing} of {} scans differ from the portable module", model.name, want.len() / model.output_len);
-        println!("{name:<18} {:<22} {} scans bit-identical", model.name, want.len() / model.output_len);
+    assert!(stdout.starts_with(&format!("{} tiled modules run", 2 * expected.len())), "{name}: {stdout}");
+    for (model, want, want_fp32) in expected {
+        for (what, file, want, scan_bytes) in
+            [("int8", format!("{}.{arch}.out", model.name), want, model.output_len), ("fp32", format!("{}.{arch}.f32.out", model.name), want_fp32, 4 * model.output_len)]
+        {
+            let file = dir.join(file);
+            let got = std::fs::read(&file).unwrap_or_else(|e| panic!("{name}: {}: {e}", file.display()));
+            assert_eq!(got.len(), want.len(), "{name}, {} {what}: output length", model.name);
+            let differing = got.chunks(scan_bytes).zip(want.chunks(scan_bytes)).filter(|(g, w)| g != w).count();
+            assert_eq!(differing, 0, "{name}, {} {what}: {differing} of {} scans differ from the workspace's module", model.name, want.len() / scan_bytes);
+            println!("{name:<18} {:<22} {what}: {} scans bit-identical", model.name, want.len() / scan_bytes);
+        }
     }
     stdout.trim().rsplit(' ').next().unwrap_or_default().to_string()
 }

@@ -23,7 +23,8 @@ fn agreement_with_tract(model: &CompiledModel) -> Agreement {
 #[test]
 fn every_bundled_model_matches_tract_within_tolerance() {
     let mut failures = Vec::new();
-    for model in models::MODELS {
+    // The tiled fp32 modules (the host and Jetson loops) too: another summation order.
+    for model in models::MODELS.iter().chain(models::TILED_FP32_MODELS) {
         let agreement = agreement_with_tract(model);
         println!("{:<26} {} scans, max |diff| {:?}", model.name, agreement.scans, agreement.max_abs_diff);
         assert_eq!(agreement.scans, common::RECORDED_SCANS, "{}: every committed scan was compared", model.name);
@@ -33,6 +34,7 @@ fn every_bundled_model_matches_tract_within_tolerance() {
         }
     }
     assert_eq!(models::MODELS.len(), 8, "six paper models, the torch-style L and the tiny test model");
+    assert_eq!(models::TILED_FP32_MODELS.len(), 8, "each of them in the tiled shape");
     assert!(failures.is_empty(), "disagreement with tract:\n{}", failures.join("\n"));
 }
 

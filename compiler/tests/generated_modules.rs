@@ -54,10 +54,10 @@ fn onnx_files(folder: &Path, suffix: &str) -> Vec<PathBuf> {
 ///   (`<name>_int8_floatio_qdq_litert`).
 ///
 /// Models are compiled on parallel threads: calibration dominates and every model is independent.
-/// The models that also get a Cortex-M0-shaped int8 module (`<name>_int8_m0`, the same plan) and a
-/// tiled one (`<name>_int8_tiled`, the host and Jetson loops): the bundled ones, which `--target
-/// pico` builds, and the tiny test model (the templates' default, and the one with a dilated
-/// convolution).
+/// The models that also get a Cortex-M0-shaped int8 module (`<name>_int8_m0`, the same plan) and
+/// tiled fp32 and int8 ones (`<name>_tiled`, `<name>_int8_tiled`, the host and Jetson loops): the
+/// bundled ones, which `--target pico` builds, and the tiny test model (the templates' default, and
+/// the one with a dilated convolution).
 const CORTEX_M0_MODELS: [&str; 8] =
     ["mlp256_l", "mlp256_m", "mlp256_s", "tinylidarnet_l", "tinylidarnet_l_torch", "tinylidarnet_m", "tinylidarnet_s", "tiny_cnn"];
 
@@ -80,6 +80,12 @@ fn generate(out: &Path) {
             .unwrap_or_else(|e| panic!("{}: preprocessing the recorded scans: {e}", model.display()));
         let fp32 = compile(graph.clone(), Quantization::Float, &codegen::Options::named(&name)).unwrap_or_else(|e| panic!("{}: {e}", model.display()));
         write(&fp32.module, &name);
+        if CORTEX_M0_MODELS.contains(&name.as_str()) {
+            let tiled_name = format!("{name}_tiled");
+            let options = codegen::Options::named(&tiled_name).with_kernels(codegen::Kernels::Tiled);
+            let tiled = codegen::generate(&fp32.plan, &fp32.report, &options).unwrap_or_else(|e| panic!("{} in the tiled shape: {e}", model.display()));
+            write(&tiled, &tiled_name);
+        }
         let int8_name = format!("{name}_int8");
         let calibrate =
             Quantization::Calibrate { scans: &inputs, choice: quantize::Choice::Best, source: "bundled recorded scans", progress: &mut |_, _| {} };
@@ -187,8 +193,8 @@ fn every_committed_module_is_declared_in_the_models_crate() {
     let modules: Vec<String> = file_names(&committed_dir()).into_iter().filter_map(|n| n.strip_suffix(".rs").map(str::to_string)).collect();
     assert_eq!(
         modules.len(),
-        41,
-        "8 float models in fp32 and int8, 4 pre-quantized fixtures for 2 runtimes, 1 float-I/O fixture, 8 Cortex-M0 and 8 tiled shapes: {modules:?}"
+        49,
+        "8 float models in fp32 and int8, 4 pre-quantized fixtures for 2 runtimes, 1 float-I/O fixture, 8 Cortex-M0 shapes, 8 tiled fp32 and int8: {modules:?}"
     );
     let missing: Vec<&String> = modules.iter().filter(|m| !words.contains(m.as_str())).collect();
     assert!(missing.is_empty(), "modules not in the `bundled!` list of {}: {missing:?}", lib_path.display());

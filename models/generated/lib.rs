@@ -224,6 +224,7 @@ macro_rules! bundled {
         floatio { $($floatio:ident;)* }
         cortex_m0 { $($m0name:ident $m0:ident $m0onnx:literal;)* }
         tiled { $($tname:ident $tiled:ident $tonnx:literal;)* }
+        tiled_fp32 { $($tfloat:ident $tfonnx:literal;)* }
     ) => {
         /// The generated modules, one per model (`models::tinylidarnet_l`, ...).
         #[path = "modules"]
@@ -234,6 +235,7 @@ macro_rules! bundled {
             $(pub mod $floatio;)*
             $(pub mod $m0;)*
             $(pub mod $tiled;)*
+            $(pub mod $tfloat;)*
 
             /// Every compiled model, in file-name order (the tiny test model last).
             pub const MODELS: &[CompiledModel] = &[$(fp32!($name, $onnx)),*];
@@ -250,6 +252,10 @@ macro_rules! bundled {
             /// that enables them, their portable twin otherwise), each compiled from the same
             /// calibration as the `INT8_MODELS` entry of the same name.
             pub const TILED_MODELS: &[CompiledInt8Model] = &[$(int8!($tname => $tiled, $tonnx)),*];
+
+            /// The tiled fp32 modules (`<name>_tiled`: `tinylidar_runtime::kernels::tiled::f32_rows`,
+            /// AVX-512 intrinsics or their portable twin, the same bits).
+            pub const TILED_FP32_MODELS: &[CompiledModel] = &[$(fp32!($tfloat, $tfonnx)),*];
 
             /// Every pre-quantized fixture, once per runtime.
             pub const PREQUANTIZED_MODELS: &[PrequantizedModel] = &[
@@ -306,5 +312,16 @@ bundled! {
         tinylidarnet_m tinylidarnet_m_int8_tiled "models/tinylidarnet_m.onnx";
         tinylidarnet_s tinylidarnet_s_int8_tiled "models/tinylidarnet_s.onnx";
         tiny_cnn tiny_cnn_int8_tiled "tests/data/models/tiny_cnn.onnx";
+    }
+    // The tiled fp32 modules (`<name>_tiled`) of the same models.
+    tiled_fp32 {
+        mlp256_l_tiled "models/mlp256_l.onnx";
+        mlp256_m_tiled "models/mlp256_m.onnx";
+        mlp256_s_tiled "models/mlp256_s.onnx";
+        tinylidarnet_l_tiled "models/tinylidarnet_l.onnx";
+        tinylidarnet_l_torch_tiled "models/tinylidarnet_l_torch.onnx";
+        tinylidarnet_m_tiled "models/tinylidarnet_m.onnx";
+        tinylidarnet_s_tiled "models/tinylidarnet_s.onnx";
+        tiny_cnn_tiled "tests/data/models/tiny_cnn.onnx";
     }
 }

@@ -70,6 +70,8 @@ struct Native {
     fp32: f64,
     /// The tiled module's `predict_quantized`: int8 in the input already, like LiteRT's invoke.
     tiled_quantized: f64,
+    /// The tiled fp32 module.
+    tiled_fp32: f64,
 }
 
 /// int8 (portable and tiled) and fp32 microseconds per model from `bench/native` built with
@@ -102,8 +104,8 @@ fn native(models: &[(&str, Vec<Vec<f32>>)], rounds: usize, build: &str, rustflag
     let text = String::from_utf8_lossy(&output.stdout);
     text.lines()
         .map(|line| match line.split_whitespace().collect::<Vec<_>>().as_slice() {
-            [name, int8, tiled, fp32, quantized] => match (int8.parse(), tiled.parse(), fp32.parse(), quantized.parse()) {
-                (Ok(int8), Ok(tiled), Ok(fp32), Ok(tiled_quantized)) => Ok((name.to_string(), Native { int8, tiled, fp32, tiled_quantized })),
+            [name, int8, tiled, fp32, quantized, tiled_fp32] => match (int8.parse(), tiled.parse(), fp32.parse(), quantized.parse(), tiled_fp32.parse()) {
+                (Ok(int8), Ok(tiled), Ok(fp32), Ok(tiled_quantized), Ok(tiled_fp32)) => Ok((name.to_string(), Native { int8, tiled, fp32, tiled_quantized, tiled_fp32 })),
                 _ => Err(format!("bench/native: unreadable line {line:?}")),
             },
             _ => Err(format!("bench/native: unreadable line {line:?}")),
@@ -173,9 +175,10 @@ fn run(args: Args) -> Result<(), String> {
     );
     println!("i8 = the portable int8 module (<name>_int8), tiled = the tiled one (<name>_int8_tiled, the host and Jetson shape), same bits; f32 in, quantize, run, dequantize");
     println!("tiled cpu q = the tiled module's predict_quantized (int8 already in the input, like LiteRT's invoke)");
+    println!("f32 = the portable fp32 module (<name>), f32t = the tiled fp32 one (<name>_tiled)");
     println!(
-        "{:<15} {:>9} {:>8} {:>8} {:>8} {:>8} {:>10} {:>9} {:>11} {:>9} {:>12} {:>12} {:>13} {:>14}",
-        "model", "tract f32", "f32 base", "f32 cpu", "i8 base", "i8 cpu", "tiled base", "tiled cpu", "tiled cpu q", "LiteRT i8", "tract/f32cpu", "tract/tiledb", "LiteRT/tiledc", "LiteRT/tiledcq"
+        "{:<15} {:>9} {:>8} {:>8} {:>9} {:>9} {:>8} {:>8} {:>10} {:>9} {:>11} {:>9} {:>13} {:>12} {:>13} {:>14}",
+        "model", "tract f32", "f32 base", "f32 cpu", "f32t base", "f32t cpu", "i8 base", "i8 cpu", "tiled base", "tiled cpu", "tiled cpu q", "LiteRT i8", "tract/f32tcpu", "tract/tiledb", "LiteRT/tiledc", "LiteRT/tiledcq"
     );
     for name in PAPER_MODELS {
         let fp32 = CompiledModel::named(name).ok_or(format!("{name} is not compiled into this binary"))?;
@@ -200,18 +203,20 @@ fn run(args: Args) -> Result<(), String> {
         let fmt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
         let ratio = |a: Option<f64>, b: Option<f64>| a.zip(b).map_or("-".to_string(), |(a, b)| format!("{:.2}x", a / b));
         println!(
-            "{:<15} {:>9.1} {:>8.1} {:>8} {:>8.1} {:>8} {:>10.1} {:>9} {:>11} {:>9} {:>12} {:>12} {:>13} {:>14}",
+            "{:<15} {:>9.1} {:>8.1} {:>8} {:>9.1} {:>9} {:>8.1} {:>8} {:>10.1} {:>9} {:>11} {:>9} {:>13} {:>12} {:>13} {:>14}",
             name,
             tract_us,
             base.fp32,
             fmt(host.map(|h| h.fp32)),
+            base.tiled_fp32,
+            fmt(host.map(|h| h.tiled_fp32)),
             base.int8,
             fmt(host.map(|h| h.int8)),
             base.tiled,
             fmt(host.map(|h| h.tiled)),
             fmt(host.map(|h| h.tiled_quantized)),
             fmt(lite),
-            ratio(Some(tract_us), host.map(|h| h.fp32)),
+            ratio(Some(tract_us), host.map(|h| h.tiled_fp32)),
             ratio(Some(tract_us), Some(base.tiled)),
             ratio(lite, host.map(|h| h.tiled)),
             ratio(lite, host.map(|h| h.tiled_quantized))

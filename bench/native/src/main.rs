@@ -2,14 +2,15 @@
 //! the recorded scans, little-endian f32, one scan after another, written by `tinylidar-bench`),
 //! the best-of-`ROUNDS` microseconds per inference of the generated int8 (portable and tiled shapes)
 //! and fp32 `predict`, and of the tiled module's `predict_quantized` (int8 in and out), one line
-//! per model: `<model> <int8 us> <tiled int8 us> <fp32 us> <tiled int8 quantized us>`. Built for
-//! the host CPU by `tinylidar-bench`.
+//! per model: `<model> <int8 us> <tiled int8 us> <fp32 us> <tiled int8 quantized us> <tiled fp32
+//! us>`. Built for baseline x86-64 and for the host CPU by `tinylidar-bench`.
 //!
 //! `tinylidar-native-bench --check DIR`: for every `DIR/<model>.i8` (quantized inputs, one scan of
 //! `INPUT_LEN` bytes after another), runs the tiled int8 module's `predict_quantized` on each scan
-//! and writes the raw int8 outputs to `DIR/<model>.<arch>.out`, for tests/native_kernels.rs to
-//! compare with the portable module: the same crate built for AVX-512 VNNI and cross-built for
-//! aarch64 runs each kernel shape on the recorded scans.
+//! and writes the raw int8 outputs to `DIR/<model>.<arch>.out`; for every `DIR/<model>.f32`
+//! (little-endian f32 inputs) the tiled fp32 module's outputs to `DIR/<model>.<arch>.f32.out`. For
+//! tests/native_kernels.rs to compare with the workspace's build: the same crate built for
+//! AVX-512 VNNI and cross-built for aarch64 runs each kernel shape on the recorded scans.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -32,6 +33,23 @@ fn check(dir: &str) -> ExitCode {
             outputs.extend(model.run_quantized(&scan).iter().map(|&q| q as u8));
         }
         let output = PathBuf::from(dir).join(format!("{}.{}.out", model.name, std::env::consts::ARCH));
+        if let Err(e) = std::fs::write(&output, outputs) {
+            eprintln!("tinylidar-native-bench: {}: {e}", output.display());
+            return ExitCode::FAILURE;
+        }
+        checked += 1;
+    }
+    for model in tinylidar_models::models::TILED_FP32_MODELS {
+        let name = model.name.trim_end_matches("_tiled");
+        let input = PathBuf::from(dir).join(format!("{name}.f32"));
+        let Ok(bytes) = std::fs::read(&input) else { continue };
+        if model.input_len == 0 || bytes.len() % (4 * model.input_len) != 0 {
+            eprintln!("tinylidar-native-bench: {} holds no whole scans of {} values", input.display(), model.input_len);
+            return ExitCode::FAILURE;
+        }
+        let values: Vec<f32> = bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect();
+        let outputs: Vec<u8> = values.chunks_exact(model.input_len).flat_map(|scan| model.run(scan)).flat_map(f32::to_le_bytes).collect();
+        let output = PathBuf::from(dir).join(format!("{name}.{}.f32.out", std::env::consts::ARCH));
         if let Err(e) = std::fs::write(&output, outputs) {
             eprintln!("tinylidar-native-bench: {}: {e}", output.display());
             return ExitCode::FAILURE;
@@ -68,7 +86,8 @@ fn main() -> ExitCode {
     for path in entries {
         let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default().to_string();
         let tiled = tinylidar_models::models::TILED_MODELS.iter().find(|m| m.name == name);
-        let (Some(int8), Some(tiled), Some(fp32)) = (CompiledInt8Model::named(&name), tiled, CompiledModel::named(&name)) else {
+        let tiled_fp32 = tinylidar_models::models::TILED_FP32_MODELS.iter().find(|m| m.name.trim_end_matches("_tiled") == name);
+        let (Some(int8), Some(tiled), Some(fp32), Some(tiled_fp32)) = (CompiledInt8Model::named(&name), tiled, CompiledModel::named(&name), tiled_fp32) else {
             eprintln!("tinylidar-native-bench: {name} is not a bundled model");
             return ExitCode::FAILURE;
         };
@@ -89,17 +108,19 @@ fn main() -> ExitCode {
         (int8.time)(&scans, 1);
         (tiled.time)(&scans, 1);
         (fp32.time)(&scans, 1);
+        (tiled_fp32.time)(&scans, 1);
         let per = |d: std::time::Duration| d.as_secs_f64() * 1e6 / scans.len() as f64;
         let quantized: Vec<Vec<i8>> = scans.iter().map(|scan| scan.iter().map(|&x| (tiled.quantize_input)(x)).collect()).collect();
         (tiled.time_quantized)(&quantized, 1);
-        let (mut int8_us, mut tiled_us, mut fp32_us, mut quantized_us) = (f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY);
+        let (mut int8_us, mut tiled_us, mut fp32_us, mut quantized_us, mut tiled_fp32_us) = (f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY);
         for _ in 0..rounds.max(1) {
+            tiled_fp32_us = tiled_fp32_us.min(per((tiled_fp32.time)(&scans, 1)));
             int8_us = int8_us.min(per((int8.time)(&scans, 1)));
             tiled_us = tiled_us.min(per((tiled.time)(&scans, 1)));
             fp32_us = fp32_us.min(per((fp32.time)(&scans, 1)));
             quantized_us = quantized_us.min(per((tiled.time_quantized)(&quantized, 1)));
         }
-        println!("{name} {int8_us} {tiled_us} {fp32_us} {quantized_us}");
+        println!("{name} {int8_us} {tiled_us} {fp32_us} {quantized_us} {tiled_fp32_us}");
     }
     ExitCode::SUCCESS
 }

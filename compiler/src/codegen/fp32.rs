@@ -6,13 +6,49 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::helpers::{f32_vector, usize_literal};
-use super::{const_ident, ident, math, WeightsFile};
+use super::tiled::{LANES, WEIGHTS_ALIGN};
+use super::{const_ident, ident, math, Kernels, WeightsFile};
 use crate::ir::{Activation, Conv1d, Dense, Node, Op};
 use crate::plan::{Location, PingPongPlan, Step};
 
 /// The header lines particular to an fp32 module.
-pub(super) fn header_notes() -> Vec<String> {
-    vec!["- Precision: fp32, the same maths as the ONNX model; only the summation order differs.".to_string()]
+pub(super) fn header_notes(kernels: Kernels) -> Vec<String> {
+    let mut lines = vec!["- Precision: fp32, the same maths as the ONNX model; only the summation order differs.".to_string()];
+    if kernels == Kernels::Tiled {
+        lines.extend([
+            String::new(),
+            "Kernels: tiled shape (64-bit cores). Convolutions without dilation and dense layers run".to_string(),
+            "`tinylidar_runtime::kernels::tiled::f32_rows`: tiles of 4 output rows x 16 channels, weights packed".to_string(),
+            "`[tap][block of 16 channels][lane]`, products summed in tap order without fused multiply-adds (AVX-512".to_string(),
+            "intrinsics when the build enables them, else their portable twin: the same bits either way).".to_string(),
+        ]);
+    }
+    lines
+}
+
+/// Does `node` run the tiled kernel in a module of shape `kernels`? Dense layers and convolutions
+/// whose taps are contiguous (dilation 1).
+fn in_tiled_kernel(node: &Node, kernels: Kernels) -> bool {
+    kernels == Kernels::Tiled
+        && match &node.op {
+            Op::Conv1d(conv) => conv.dilation == 1,
+            Op::Dense(_) => true,
+            Op::Flatten { .. } => false,
+        }
+}
+
+/// A layer's f32 weights `[out_channel][row]` as the tiled kernel reads them: `[tap][block][lane]`
+/// little-endian f32, zero past the channels.
+pub fn pack_f32_weights(weight: &[f32], out_channels: usize, row_len: usize) -> Vec<u8> {
+    let blocks = out_channels.div_ceil(LANES);
+    let mut packed = vec![0u8; row_len * blocks * LANES * 4];
+    for (c, row) in weight.chunks_exact(row_len).enumerate().take(out_channels) {
+        for (t, &w) in row.iter().enumerate() {
+            let at = ((t * blocks + c / LANES) * LANES + c % LANES) * 4;
+            packed[at..at + 4].copy_from_slice(&w.to_le_bytes());
+        }
+    }
+    packed
 }
 
 /// The constants particular to an fp32 module: the scratch buffers' sizes.
@@ -27,12 +63,25 @@ pub(super) fn emit_consts(plan: &PingPongPlan) -> TokenStream {
 }
 
 /// Scratch, `predict`, every layer and the maths kernels; the weight matrices go into `weights`.
-pub(super) fn emit_body(plan: &PingPongPlan, names: &[String], weights: &mut WeightsFile) -> TokenStream {
+pub(super) fn emit_body(plan: &PingPongPlan, names: &[String], weights: &mut WeightsFile, kernels: Kernels) -> TokenStream {
     let scratch = emit_scratch(plan);
     let predict = emit_predict(plan, names);
-    let layers: Vec<TokenStream> = plan.steps.iter().map(|step| emit_layer(plan.graph.node(step.node), &names[step.node.0], weights)).collect();
-    let helpers = math::emit_helpers(plan);
+    let layers: Vec<TokenStream> = plan
+        .steps
+        .iter()
+        .map(|step| {
+            let node = plan.graph.node(step.node);
+            if in_tiled_kernel(node, kernels) {
+                emit_tiled_layer(node, &names[step.node.0], weights)
+            } else {
+                emit_layer(node, &names[step.node.0], weights)
+            }
+        })
+        .collect();
+    let helpers = math::emit_helpers(plan, |node| in_tiled_kernel(node, kernels));
+    let runtime = (kernels == Kernels::Tiled).then(|| quote! { use tinylidar_runtime::kernels::tiled; });
     quote! {
+        #runtime
         #scratch
         #predict
         #(#layers)*
@@ -205,6 +254,97 @@ fn emit_conv1d(node: &Node, conv: &Conv1d, name: &str, weights: &mut WeightsFile
             let input = &input[..#in_len * #in_channels];
             let output = &mut output[..#out_len * #out_channels];
             #body
+        }
+    }
+}
+
+/// A convolution (dilation 1) or dense layer in the tiled shape: one `tiled::f32_rows` call over
+/// all its output rows, then tanh if the layer ends in it.
+fn emit_tiled_layer(node: &Node, name: &str, weights: &mut WeightsFile) -> TokenStream {
+    let function = ident(name);
+    let [weight, weight_at, bias, row_len_c, out_channels_c, relu_c] = ["WEIGHT", "WEIGHT_AT", "BIAS", "ROW_LEN", "OUT_CHANNELS", "RELU"].map(|what| const_ident(name, what));
+    let (weight_values, bias_values, activation, out_channels, row_len) = match &node.op {
+        Op::Conv1d(conv) => (&conv.weight, &conv.bias, conv.activation, conv.out_channels, conv.kernel * conv.in_channels),
+        Op::Dense(dense) => (&dense.weight, &dense.bias, dense.activation, dense.out_features, dense.in_features),
+        Op::Flatten { .. } => return TokenStream::new(),
+    };
+    let at = usize_literal(weights.push_bytes_aligned(&pack_f32_weights(weight_values, out_channels, row_len), WEIGHTS_ALIGN));
+    let biases = f32_vector(bias_values);
+    let [out_channels_v, row_len_v] = [out_channels, row_len].map(usize_literal);
+    let relu_v = activation == Activation::Relu;
+    let tanh = (activation == Activation::Tanh).then(|| {
+        quote! {
+            for y in output.iter_mut() {
+                *y = tanh(*y);
+            }
+        }
+    });
+    let common = quote! {
+        const #out_channels_c: usize = #out_channels_v;
+        /// Inputs per output row (kernel taps x input channels, or input features).
+        const #row_len_c: usize = #row_len_v;
+        /// Byte offset of the weights in [`WEIGHTS`]: `[tap][block][lane]` little-endian f32, blocks of
+        /// `tiled::LANES` output channels (zero past the channels).
+        const #weight_at: usize = #at;
+        static #weight: &[u8] = weights(#weight_at, tiled::packed_f32_len(#out_channels_c, #row_len_c));
+        static #bias: [f32; #out_channels_c] = #biases;
+        /// Whether the kernel applies the ReLU after the bias.
+        const #relu_c: bool = #relu_v;
+    };
+    match &node.op {
+        Op::Conv1d(conv) => {
+            let [in_len, in_channels, out_len, kernel, stride, dilation] = ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
+            let [in_len_v, in_channels_v, out_len_v, kernel_v, stride_v, dilation_v] =
+                [conv.in_len, conv.in_channels, conv.out_len(), conv.kernel, conv.stride, conv.dilation].map(usize_literal);
+            let doc = describe(
+                node,
+                format!(
+                    "{name}: Conv1d {}x{} -> {}x{}, kernel {}, stride {}, dilation {}, {}",
+                    conv.in_len,
+                    conv.in_channels,
+                    conv.out_len(),
+                    conv.out_channels,
+                    conv.kernel,
+                    conv.stride,
+                    conv.dilation,
+                    conv.activation.name()
+                ),
+            );
+            quote! {
+                const #in_len: usize = #in_len_v;
+                const #in_channels: usize = #in_channels_v;
+                const #out_len: usize = #out_len_v;
+                const #kernel: usize = #kernel_v;
+                const #stride: usize = #stride_v;
+                const #dilation: usize = #dilation_v;
+                // Valid padding: the last window ends inside the input.
+                const _: () = assert!((#out_len - 1) * #stride + (#kernel - 1) * #dilation < #in_len);
+                #common
+                // Contiguous taps: one output position's window is one run of `ROW_LEN` inputs.
+                const _: () = assert!(#dilation == 1 && #row_len_c == #kernel * #in_channels);
+
+                #[doc = #doc]
+                fn #function(input: &[f32], output: &mut [f32]) {
+                    let input = &input[..#in_len * #in_channels];
+                    let output = &mut output[..#out_len * #out_channels_c];
+                    tiled::f32_rows(input, #out_len, #stride * #in_channels, #row_len_c, #weight, &#bias, #relu_c, output, #out_channels_c);
+                    #tanh
+                }
+            }
+        }
+        _ => {
+            let doc = describe(node, format!("{name}: Dense {} -> {}, {}", row_len, out_channels, activation.name()));
+            quote! {
+                #common
+
+                #[doc = #doc]
+                fn #function(input: &[f32], output: &mut [f32]) {
+                    let input = &input[..#row_len_c];
+                    let output = &mut output[..#out_channels_c];
+                    tiled::f32_rows(input, 1, #row_len_c, #row_len_c, #weight, &#bias, #relu_c, output, #out_channels_c);
+                    #tanh
+                }
+            }
         }
     }
 }

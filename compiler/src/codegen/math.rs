@@ -12,12 +12,16 @@ use crate::plan::PingPongPlan;
 /// loop (float addition is not associative, so it will not reorder a single running sum).
 pub const DOT_LANES: usize = 8;
 
-pub fn emit_helpers(plan: &PingPongPlan) -> TokenStream {
-    let uses = |wanted: Activation| plan.graph.nodes.iter().any(|node| node.op.activation() == wanted);
-    let uses_dense_or_conv = plan.graph.nodes.iter().any(|node| !matches!(node.op, Op::Flatten { .. }));
+/// The helpers the module's layers use; `in_kernel` tells the layers that run a runtime kernel
+/// instead (the tiled shape), which need no dot product or ReLU here.
+pub fn emit_helpers(plan: &PingPongPlan, in_kernel: impl Fn(&crate::ir::Node) -> bool) -> TokenStream {
+    let own = |node: &&crate::ir::Node| !in_kernel(node);
+    let uses = |wanted: Activation| plan.graph.nodes.iter().filter(own).any(|node| node.op.activation() == wanted);
+    let uses_dense_or_conv = plan.graph.nodes.iter().filter(own).any(|node| !matches!(node.op, Op::Flatten { .. }));
+    let tanh = plan.graph.nodes.iter().any(|node| node.op.activation() == Activation::Tanh);
     let dot = uses_dense_or_conv.then(emit_dot);
     let relu = uses(Activation::Relu).then(emit_relu);
-    let tanh = uses(Activation::Tanh).then(emit_tanh);
+    let tanh = tanh.then(emit_tanh);
     quote! { #dot #relu #tanh }
 }
 

@@ -41,7 +41,8 @@ pub struct Options {
     /// model's file stem, plus `_int8` for a calibrated int8 module or `_litert` / `_tflm` for a
     /// pre-quantized one (the names build.rs gives its modules).
     pub name: Option<String>,
-    /// The loops an int8 module runs (fp32 modules have one shape).
+    /// The loops the module runs: an int8 module takes any shape; an fp32 module its own loops
+    /// unless [`Kernels::Tiled`] (then `tinylidar_runtime::kernels::tiled::f32_rows`).
     pub kernels: Kernels,
 }
 
@@ -191,22 +192,39 @@ pub fn generate(plan: &Plan, report: &Report, options: &Options) -> Result<Modul
     let names = layer_names(plan);
     let mut weights = WeightsFile::default();
     let (notes, consts, body) = match plan {
-        Plan::Fp32(p) => (fp32::header_notes(), fp32::emit_consts(p), fp32::emit_body(p, &names, &mut weights)),
+        Plan::Fp32(p) => (fp32::header_notes(options.kernels), fp32::emit_consts(p), fp32::emit_body(p, &names, &mut weights, options.kernels)),
         Plan::Int8(p) => (int8::header_notes(p, options.kernels), int8::emit_consts(p), int8::emit_body(p, &names, &mut weights, options.kernels)?),
     };
-    let calls_runtime = matches!(plan, Plan::Int8(_)) && options.kernels != Kernels::Portable;
+    // The int8 shapes other than the portable one call the runtime's kernels; of the fp32 modules
+    // only the tiled one does.
+    let calls_runtime = match plan {
+        Plan::Int8(_) => options.kernels != Kernels::Portable,
+        Plan::Fp32(_) => options.kernels == Kernels::Tiled,
+    };
     let sha256 = helpers::sha256_hex(&weights.bytes);
     // The tiled shape pads its packed weights (blocks of 16 channels, groups of 4 inputs, 64-byte
     // alignment); the header's flash figure counts the padding too.
     let padding = match plan {
         Plan::Int8(p) => weights.bytes.len().saturating_sub(p.graph.layers.iter().map(|l| l.weight.len()).sum()),
-        Plan::Fp32(_) => 0,
+        Plan::Fp32(p) => {
+            let matrices: usize = p
+                .graph
+                .nodes
+                .iter()
+                .map(|node| match &node.op {
+                    crate::ir::Op::Conv1d(conv) => conv.weight.len(),
+                    crate::ir::Op::Dense(dense) => dense.weight.len(),
+                    crate::ir::Op::Flatten { .. } => 0,
+                })
+                .sum();
+            weights.bytes.len().saturating_sub(matrices * std::mem::size_of::<f32>())
+        }
     };
     let weights_file = WeightsFileFacts { name: weights_file_name(&name), len: weights.bytes.len(), sha256: sha256.clone(), padding };
     let header = emit_header(report, &names, &notes, &weights_file, calls_runtime);
     let common = emit_model_consts(plan.source(), report);
     let metadata = emit_metadata(plan.metadata());
-    let aligned = matches!(plan, Plan::Int8(_)) && options.kernels == Kernels::Tiled;
+    let aligned = options.kernels == Kernels::Tiled;
     let weights_file = emit_weights_file(&name, weights.bytes.len(), &sha256, aligned);
     let tokens = quote! {
         #header

@@ -249,6 +249,84 @@ mod avx512 {
         }
     }
 
+    /// [`super::f32_rows`] once its slices are checked.
+    pub(super) fn f32_rows(x: &[f32], rows: usize, row_step: usize, row_len: usize, w: &[u8], bias: &[f32], relu: bool, out: &mut [f32], out_channels: usize) {
+        let blocks = out_channels.div_ceil(LANES);
+        let tap_len = blocks * LANES * super::F32_BYTES;
+        let mut row = 0;
+        while row < rows {
+            let tile_rows = if rows - row >= TILE_ROWS { TILE_ROWS } else { 1 };
+            let mut block = 0;
+            while block < blocks {
+                let tile_blocks = (blocks - block).min(if tile_rows == TILE_ROWS { TILE_BLOCKS } else { ROW_BLOCKS });
+                let f = F32Tile { row_step, row_len, tap_len, out_channels, relu, first_block: block };
+                // SAFETY: `f32_fits` checked that rows `row..row + tile_rows` of `x` and `out`, and
+                // blocks `block..block + tile_blocks` of `w` and `bias`, are in the slices; the CPU
+                // has the features (this module is compiled only when the build enables them).
+                unsafe {
+                    let x = x.as_ptr().add(row * row_step);
+                    let w = w.as_ptr().add(block * LANES * super::F32_BYTES);
+                    let o = out.as_mut_ptr().add(row * out_channels + block * LANES);
+                    let b = bias.as_ptr().add(block * LANES);
+                    match (tile_rows, tile_blocks) {
+                        (TILE_ROWS, 4) => f32_tile::<TILE_ROWS, 4>(&f, x, w, b, o),
+                        (TILE_ROWS, 3) => f32_tile::<TILE_ROWS, 3>(&f, x, w, b, o),
+                        (TILE_ROWS, 2) => f32_tile::<TILE_ROWS, 2>(&f, x, w, b, o),
+                        (TILE_ROWS, _) => f32_tile::<TILE_ROWS, 1>(&f, x, w, b, o),
+                        (_, 8) => f32_tile::<1, 8>(&f, x, w, b, o),
+                        (_, 7) => f32_tile::<1, 7>(&f, x, w, b, o),
+                        (_, 6) => f32_tile::<1, 6>(&f, x, w, b, o),
+                        (_, 5) => f32_tile::<1, 5>(&f, x, w, b, o),
+                        (_, 4) => f32_tile::<1, 4>(&f, x, w, b, o),
+                        (_, 3) => f32_tile::<1, 3>(&f, x, w, b, o),
+                        (_, 2) => f32_tile::<1, 2>(&f, x, w, b, o),
+                        (_, _) => f32_tile::<1, 1>(&f, x, w, b, o),
+                    }
+                }
+                block += tile_blocks;
+            }
+            row += tile_rows;
+        }
+    }
+
+    /// An fp32 layer's shapes and the tile's first block, as [`f32_tile`] needs them.
+    struct F32Tile {
+        row_step: usize,
+        row_len: usize,
+        /// Bytes of one tap's packed weights (every block's).
+        tap_len: usize,
+        out_channels: usize,
+        relu: bool,
+        first_block: usize,
+    }
+
+    /// `ROWS` rows x `BLOCKS` blocks of an fp32 layer: multiply, then add (two roundings, as the
+    /// portable twin), tap by tap; then the bias and the activation.
+    #[target_feature(enable = "avx512f,avx512bw,avx512vl,avx512vnni")]
+    unsafe fn f32_tile<const ROWS: usize, const BLOCKS: usize>(f: &F32Tile, x: *const f32, w: *const u8, bias: *const f32, out: *mut f32) {
+        let mut acc = [[_mm512_setzero_ps(); BLOCKS]; ROWS];
+        for tap in 0..f.row_len {
+            let weights: [__m512; BLOCKS] = core::array::from_fn(|b| unsafe { _mm512_loadu_ps(w.add(tap * f.tap_len + b * LANES * super::F32_BYTES).cast()) });
+            for (r, acc) in acc.iter_mut().enumerate() {
+                let input = _mm512_set1_ps(unsafe { *x.add(r * f.row_step + tap) });
+                for (acc, &weights) in acc.iter_mut().zip(&weights) {
+                    *acc = _mm512_add_ps(*acc, _mm512_mul_ps(input, weights));
+                }
+            }
+        }
+        for b in 0..BLOCKS {
+            let lanes = (f.out_channels - (f.first_block + b) * LANES).min(LANES);
+            let mask: __mmask16 = if lanes == LANES { !0 } else { (1 << lanes) - 1 };
+            let bias = unsafe { _mm512_maskz_loadu_ps(mask, bias.add(b * LANES)) };
+            for (r, acc) in acc.iter().enumerate() {
+                let v = _mm512_add_ps(acc[b], bias);
+                // `if v > 0 { v } else { 0 }`: NaN and -0 become 0, as in the twin.
+                let v = if f.relu { _mm512_maskz_mov_ps(_mm512_cmp_ps_mask::<_CMP_GT_OQ>(v, _mm512_setzero_ps()), v) } else { v };
+                unsafe { _mm512_mask_storeu_ps(out.add(r * f.out_channels + b * LANES), mask, v) };
+            }
+        }
+    }
+
     /// A layer's shapes, as the tiles need them.
     struct Shape {
         row_step: usize,
@@ -334,6 +412,74 @@ mod avx512 {
                 // The layer's lanes only: a block past the channels stores nothing beyond them.
                 let mask: __mmask16 = if lanes == LANES { !0 } else { (1 << lanes) - 1 };
                 unsafe { _mm_mask_storeu_epi8(at.cast(), mask, stored) };
+            }
+        }
+    }
+}
+
+/// Bytes of a layer's packed fp32 weights: `row_len x blocks x LANES` little-endian f32.
+pub const fn packed_f32_len(out_channels: usize, row_len: usize) -> usize {
+    row_len * out_channels.div_ceil(LANES) * LANES * F32_BYTES
+}
+
+/// Bytes of an f32.
+const F32_BYTES: usize = 4;
+
+/// Whether the slices hold what [`f32_rows`] reads and writes for these shapes.
+#[inline]
+fn f32_fits(x: &[f32], rows: usize, row_step: usize, row_len: usize, w: &[u8], bias: &[f32], out: &[f32], out_channels: usize) -> bool {
+    let last_row_end = rows.checked_sub(1).and_then(|r| r.checked_mul(row_step)).and_then(|at| at.checked_add(row_len));
+    let input_fits = match last_row_end {
+        Some(end) => end <= x.len(),
+        None => rows == 0,
+    };
+    input_fits && w.len() >= packed_f32_len(out_channels, row_len) && bias.len() >= out_channels && rows.checked_mul(out_channels).is_some_and(|n| n <= out.len())
+}
+
+/// The fp32 form of [`relu_rows`] for the float modules in the tiled shape: output rows `0..rows`,
+/// row `r` from `x[r row_step..][..row_len]`, `out[r out_channels + c] = act(sum_t x[t] w[t][c] +
+/// bias[c])` with the products summed in tap order, then the bias; `act` is the ReLU
+/// (`if v > 0 { v } else { 0 }`) if `relu`, else none. `w` is packed `[tap][block][lane]` (LANES
+/// channels per block, zero past the channels), little-endian f32. Products and sums are separate
+/// roundings (no fused multiply-add), so every form gives the same bits. Does nothing if the slices
+/// are shorter than the shapes need.
+#[inline]
+pub fn f32_rows(x: &[f32], rows: usize, row_step: usize, row_len: usize, w: &[u8], bias: &[f32], relu: bool, out: &mut [f32], out_channels: usize) {
+    if !f32_fits(x, rows, row_step, row_len, w, bias, out, out_channels) {
+        return;
+    }
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx512f", target_feature = "avx512bw", target_feature = "avx512vl", target_feature = "avx512vnni"))]
+    {
+        avx512::f32_rows(x, rows, row_step, row_len, w, bias, relu, out, out_channels);
+        return;
+    }
+    #[allow(unreachable_code)]
+    f32_rows_portable(x, rows, row_step, row_len, w, bias, relu, out, out_channels)
+}
+
+/// The portable twin of [`f32_rows`]' intrinsics: the same packing and the same order of
+/// operations, one row and one block at a time.
+#[inline]
+pub fn f32_rows_portable(x: &[f32], rows: usize, row_step: usize, row_len: usize, w: &[u8], bias: &[f32], relu: bool, out: &mut [f32], out_channels: usize) {
+    if !f32_fits(x, rows, row_step, row_len, w, bias, out, out_channels) {
+        return;
+    }
+    let tap_len = out_channels.div_ceil(LANES) * LANES * F32_BYTES;
+    for row in 0..rows {
+        let inputs = x.get(row * row_step..).and_then(|x| x.get(..row_len)).unwrap_or(&[]);
+        let outputs = out.get_mut(row * out_channels..).and_then(|o| o.get_mut(..out_channels)).unwrap_or(&mut []);
+        for (block, (outputs, bias)) in outputs.chunks_mut(LANES).zip(bias.chunks(LANES)).enumerate() {
+            let mut sums = [0.0f32; LANES];
+            let taps = w.get(block * LANES * F32_BYTES..).unwrap_or(&[]).chunks(tap_len);
+            for (&input, weights) in inputs.iter().zip(taps) {
+                for (sum, weight) in sums.iter_mut().zip(weights.chunks_exact(F32_BYTES)) {
+                    let weight = f32::from_le_bytes([weight[0], weight[1], weight[2], weight[3]]);
+                    *sum += input * weight;
+                }
+            }
+            for ((y, &sum), &b) in outputs.iter_mut().zip(&sums).zip(bias) {
+                let v = sum + b;
+                *y = if relu && !(v > 0.0) { 0.0 } else { v };
             }
         }
     }
@@ -640,6 +786,52 @@ mod tests {
         }
         let between = outputs.iter().filter(|&&v| v > 0 && v < 255).count();
         assert!(outputs.contains(&0) && outputs.contains(&255) && between > 100, "both ReLU ends and {between} values between");
+    }
+
+    /// The fp32 rows against the textbook loop in the same order of operations: equal bits.
+    #[test]
+    fn f32_rows_are_the_textbook_loop_bit_for_bit() {
+        fn check(out_channels: usize, rows: usize, row_step: usize, row_len: usize, relu: bool) {
+            let x: Vec<f32> = (0..rows * row_step + row_len).map(|i| ((i * 7919 % 1000) as f32 - 500.0) * 0.013).collect();
+            let w: Vec<f32> = (0..out_channels * row_len).map(|i| ((i * 104_729 % 2000) as f32 - 1000.0) * 0.0007).collect();
+            let bias: Vec<f32> = (0..out_channels).map(|c| c as f32 * 0.1 - 1.0).collect();
+            let blocks = out_channels.div_ceil(LANES);
+            let mut packed = vec![0u8; packed_f32_len(out_channels, row_len)];
+            for c in 0..out_channels {
+                for t in 0..row_len {
+                    let at = ((t * blocks + c / LANES) * LANES + c % LANES) * F32_BYTES;
+                    packed[at..at + F32_BYTES].copy_from_slice(&w[c * row_len + t].to_le_bytes());
+                }
+            }
+            let mut want = Vec::new();
+            for r in 0..rows {
+                for c in 0..out_channels {
+                    let mut sum = 0.0f32;
+                    for t in 0..row_len {
+                        sum += x[r * row_step + t] * w[c * row_len + t];
+                    }
+                    let v = sum + bias[c];
+                    want.push(if relu && !(v > 0.0) { 0.0 } else { v });
+                }
+            }
+            let mut got = vec![7.0f32; rows * out_channels + 1];
+            f32_rows(&x, rows, row_step, row_len, &packed, &bias, relu, &mut got, out_channels);
+            let bits = |v: &[f32]| v.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&got[..rows * out_channels]), bits(&want), "{out_channels} channels, {rows} rows of {row_len}");
+            assert_eq!(got[rows * out_channels], 7.0, "the value after the rows");
+            let mut twin = vec![7.0f32; rows * out_channels + 1];
+            f32_rows_portable(&x, rows, row_step, row_len, &packed, &bias, relu, &mut twin, out_channels);
+            assert_eq!(bits(&twin), bits(&got), "the twin");
+            if relu {
+                assert!(want.contains(&0.0) && want.iter().any(|&v| v > 0.0), "both sides of the ReLU");
+            }
+        }
+        for (rows, row_step, row_len) in [(1, 10, 10), (5, 4, 10), (9, 96, 192), (1, 1792, 1792), (7, 3, 3)] {
+            for channels in [2, 10, 24, 36, 64, 100, 256] {
+                check(channels, rows, row_step, row_len, true);
+                check(channels, rows, row_step, row_len, false);
+            }
+        }
     }
 
     #[test]
