@@ -237,6 +237,7 @@ fn check_s<M: tinylidar_runtime::firmware::Model, const N: usize>(
 // Cortex-M0 shape with the portable twin of its assembly kernel).
 tinylidar_runtime::firmware_model!(LHost = tinylidar::models::tinylidarnet_l_int8);
 tinylidar_runtime::firmware_model!(LHostM0 = tinylidar::models::tinylidarnet_l_int8_m0);
+tinylidar_runtime::firmware_model!(LHostTiled = tinylidar::models::tinylidarnet_l_int8_tiled);
 
 /// The L check (see the module docs): as many scans as fit `budget`, at least `min_scans`, with the
 /// committed module of the loops the board's `--target` gets.
@@ -244,6 +245,7 @@ pub fn l_int8_matches_the_host_module(board: &Board, budget: Duration, min_scans
     match codegen::Kernels::for_target(board.target) {
         codegen::Kernels::Portable => l_int8_run(board, "tinylidarnet_l_int8", LHost::new(), budget, min_scans),
         codegen::Kernels::CortexM0 => l_int8_run(board, "tinylidarnet_l_int8_m0", LHostM0::new(), budget, min_scans),
+        codegen::Kernels::Tiled => l_int8_run(board, "tinylidarnet_l_int8_tiled", LHostTiled::new(), budget, min_scans),
     }
 }
 
