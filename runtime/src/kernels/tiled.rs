@@ -123,16 +123,20 @@ pub const fn channel_blocks<const N: usize, const BLOCKS: usize>(bias: &[i32; N]
 /// Whether the slices hold what [`relu_rows`] reads and writes for these shapes.
 #[inline]
 fn fits(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[u8], channels: &[ChannelBlock], out: &[u8], out_channels: usize) -> bool {
+    rows_fit(x.len(), rows, row_step, row_len, out.len(), out_channels) && w.len() >= packed_len(out_channels, row_len) && channels.len() >= out_channels.div_ceil(LANES)
+}
+
+/// Whether `x_len` inputs hold rows `0..rows` (row `r` at `r row_step`, `row_len` long) and
+/// `out_len` outputs hold `rows x out_channels`, for a layer with a row and a channel: the checks
+/// both kernels share.
+#[inline]
+fn rows_fit(x_len: usize, rows: usize, row_step: usize, row_len: usize, out_len: usize, out_channels: usize) -> bool {
     let last_row_end = rows.checked_sub(1).and_then(|r| r.checked_mul(row_step)).and_then(|at| at.checked_add(row_len));
     let input_fits = match last_row_end {
-        Some(end) => end <= x.len(),
+        Some(end) => end <= x_len,
         None => rows == 0,
     };
-    row_len > 0
-        && input_fits
-        && w.len() >= packed_len(out_channels, row_len)
-        && channels.len() >= out_channels.div_ceil(LANES)
-        && rows.checked_mul(out_channels).is_some_and(|n| n <= out.len())
+    row_len > 0 && out_channels > 0 && input_fits && rows.checked_mul(out_channels).is_some_and(|n| n <= out_len)
 }
 
 /// Output rows `0..rows` of a fused-ReLU layer: row `r` reads inputs `x[r row_step..][..row_len]`,
@@ -204,89 +208,85 @@ mod avx512 {
     /// per loaded input.
     const ROW_BLOCKS: usize = 8;
 
-    /// [`super::relu_rows`] once its slices are checked.
-    pub(super) fn relu_rows(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[u8], channels: &[ChannelBlock], out: &mut [u8], out_channels: usize) {
-        let groups = row_len.div_ceil(GROUP);
-        let blocks = out_channels.div_ceil(LANES);
-        let shape = Shape { row_step, row_len, group_len: blocks * LANES * GROUP, out_channels };
+    /// Calls `visit(row, tile_rows, block, tile_blocks)` for every tile of a layer, in order: rows in
+    /// tiles of [`TILE_ROWS`] (the rest one by one), blocks in tiles of [`TILE_BLOCKS`] (of
+    /// [`ROW_BLOCKS`] for single rows). Both kernels walk their layers so.
+    #[inline(always)]
+    fn for_each_tile(rows: usize, blocks: usize, mut visit: impl FnMut(usize, usize, usize, usize)) {
         let mut row = 0;
         while row < rows {
             let tile_rows = if rows - row >= TILE_ROWS { TILE_ROWS } else { 1 };
-            // Whether the tile's last row can read its whole last group from `x` (the inputs past
-            // the row meet zero weights); else that group is copied.
-            let padded = (row + tile_rows - 1) * row_step + groups * GROUP <= x.len();
             let mut block = 0;
             while block < blocks {
                 let tile_blocks = (blocks - block).min(if tile_rows == TILE_ROWS { TILE_BLOCKS } else { ROW_BLOCKS });
-                // SAFETY: `fits` checked that rows `row..row + tile_rows` of `x` and `out`, and
-                // blocks `block..block + tile_blocks` of `w` and `channels`, are in the slices, and
-                // `padded` that the rounded-up row is; the CPU has the features (this module is
-                // compiled only when the build enables them).
-                unsafe {
-                    let x = x.as_ptr().add(row * row_step);
-                    let w = w.as_ptr().add(block * LANES * GROUP);
-                    let c = channels.as_ptr().add(block);
-                    let o = out.as_mut_ptr().add(row * out_channels + block * LANES);
-                    let first = block;
-                    match (tile_rows, tile_blocks) {
-                        (TILE_ROWS, 4) => tile::<TILE_ROWS, 4>(&shape, x, padded, w, c, o, first),
-                        (TILE_ROWS, 3) => tile::<TILE_ROWS, 3>(&shape, x, padded, w, c, o, first),
-                        (TILE_ROWS, 2) => tile::<TILE_ROWS, 2>(&shape, x, padded, w, c, o, first),
-                        (TILE_ROWS, _) => tile::<TILE_ROWS, 1>(&shape, x, padded, w, c, o, first),
-                        (_, 8) => tile::<1, 8>(&shape, x, padded, w, c, o, first),
-                        (_, 7) => tile::<1, 7>(&shape, x, padded, w, c, o, first),
-                        (_, 6) => tile::<1, 6>(&shape, x, padded, w, c, o, first),
-                        (_, 5) => tile::<1, 5>(&shape, x, padded, w, c, o, first),
-                        (_, 4) => tile::<1, 4>(&shape, x, padded, w, c, o, first),
-                        (_, 3) => tile::<1, 3>(&shape, x, padded, w, c, o, first),
-                        (_, 2) => tile::<1, 2>(&shape, x, padded, w, c, o, first),
-                        (_, _) => tile::<1, 1>(&shape, x, padded, w, c, o, first),
-                    }
-                }
+                visit(row, tile_rows, block, tile_blocks);
                 block += tile_blocks;
             }
             row += tile_rows;
         }
     }
 
+    /// `$tile::<ROWS, BLOCKS>($args)` for a tile's runtime shape: the instantiations
+    /// [`for_each_tile`] makes.
+    macro_rules! by_tile_shape {
+        ($tile_rows:expr, $tile_blocks:expr, $tile:ident($($arg:expr),*)) => {
+            match ($tile_rows, $tile_blocks) {
+                (TILE_ROWS, 4) => $tile::<TILE_ROWS, 4>($($arg),*),
+                (TILE_ROWS, 3) => $tile::<TILE_ROWS, 3>($($arg),*),
+                (TILE_ROWS, 2) => $tile::<TILE_ROWS, 2>($($arg),*),
+                (TILE_ROWS, _) => $tile::<TILE_ROWS, 1>($($arg),*),
+                (_, 8) => $tile::<1, 8>($($arg),*),
+                (_, 7) => $tile::<1, 7>($($arg),*),
+                (_, 6) => $tile::<1, 6>($($arg),*),
+                (_, 5) => $tile::<1, 5>($($arg),*),
+                (_, 4) => $tile::<1, 4>($($arg),*),
+                (_, 3) => $tile::<1, 3>($($arg),*),
+                (_, 2) => $tile::<1, 2>($($arg),*),
+                (_, _) => $tile::<1, 1>($($arg),*),
+            }
+        };
+    }
+
+    /// [`super::relu_rows`] once its slices are checked.
+    pub(super) fn relu_rows(x: &[u8], rows: usize, row_step: usize, row_len: usize, w: &[u8], channels: &[ChannelBlock], out: &mut [u8], out_channels: usize) {
+        let groups = row_len.div_ceil(GROUP);
+        let blocks = out_channels.div_ceil(LANES);
+        let shape = Shape { row_step, row_len, group_len: blocks * LANES * GROUP, out_channels };
+        for_each_tile(rows, blocks, |row, tile_rows, block, tile_blocks| {
+            // Whether the tile's last row can read its whole last group from `x` (the inputs past
+            // the row meet zero weights); else that group is copied.
+            let padded = (row + tile_rows - 1) * row_step + groups * GROUP <= x.len();
+            // SAFETY: `fits` checked that rows `row..row + tile_rows` of `x` and `out`, and blocks
+            // `block..block + tile_blocks` of `w` and `channels`, are in the slices, and `padded`
+            // that the rounded-up row is; the CPU has the features (this module is compiled only
+            // when the build enables them).
+            unsafe {
+                let x = x.as_ptr().add(row * row_step);
+                let w = w.as_ptr().add(block * LANES * GROUP);
+                let c = channels.as_ptr().add(block);
+                let o = out.as_mut_ptr().add(row * out_channels + block * LANES);
+                by_tile_shape!(tile_rows, tile_blocks, tile(&shape, x, padded, w, c, o, block))
+            }
+        });
+    }
+
     /// [`super::f32_rows`] once its slices are checked.
     pub(super) fn f32_rows(x: &[f32], rows: usize, row_step: usize, row_len: usize, w: &[u8], bias: &[f32], relu: bool, out: &mut [f32], out_channels: usize) {
         let blocks = out_channels.div_ceil(LANES);
         let tap_len = blocks * LANES * super::F32_BYTES;
-        let mut row = 0;
-        while row < rows {
-            let tile_rows = if rows - row >= TILE_ROWS { TILE_ROWS } else { 1 };
-            let mut block = 0;
-            while block < blocks {
-                let tile_blocks = (blocks - block).min(if tile_rows == TILE_ROWS { TILE_BLOCKS } else { ROW_BLOCKS });
-                let f = F32Tile { row_step, row_len, tap_len, out_channels, relu, first_block: block };
-                // SAFETY: `f32_fits` checked that rows `row..row + tile_rows` of `x` and `out`, and
-                // blocks `block..block + tile_blocks` of `w` and `bias`, are in the slices; the CPU
-                // has the features (this module is compiled only when the build enables them).
-                unsafe {
-                    let x = x.as_ptr().add(row * row_step);
-                    let w = w.as_ptr().add(block * LANES * super::F32_BYTES);
-                    let o = out.as_mut_ptr().add(row * out_channels + block * LANES);
-                    let b = bias.as_ptr().add(block * LANES);
-                    match (tile_rows, tile_blocks) {
-                        (TILE_ROWS, 4) => f32_tile::<TILE_ROWS, 4>(&f, x, w, b, o),
-                        (TILE_ROWS, 3) => f32_tile::<TILE_ROWS, 3>(&f, x, w, b, o),
-                        (TILE_ROWS, 2) => f32_tile::<TILE_ROWS, 2>(&f, x, w, b, o),
-                        (TILE_ROWS, _) => f32_tile::<TILE_ROWS, 1>(&f, x, w, b, o),
-                        (_, 8) => f32_tile::<1, 8>(&f, x, w, b, o),
-                        (_, 7) => f32_tile::<1, 7>(&f, x, w, b, o),
-                        (_, 6) => f32_tile::<1, 6>(&f, x, w, b, o),
-                        (_, 5) => f32_tile::<1, 5>(&f, x, w, b, o),
-                        (_, 4) => f32_tile::<1, 4>(&f, x, w, b, o),
-                        (_, 3) => f32_tile::<1, 3>(&f, x, w, b, o),
-                        (_, 2) => f32_tile::<1, 2>(&f, x, w, b, o),
-                        (_, _) => f32_tile::<1, 1>(&f, x, w, b, o),
-                    }
-                }
-                block += tile_blocks;
+        for_each_tile(rows, blocks, |row, tile_rows, block, tile_blocks| {
+            let f = F32Tile { row_step, row_len, tap_len, out_channels, relu, first_block: block };
+            // SAFETY: `f32_fits` checked that rows `row..row + tile_rows` of `x` and `out`, and
+            // blocks `block..block + tile_blocks` of `w` and `bias`, are in the slices; the CPU has
+            // the features (this module is compiled only when the build enables them).
+            unsafe {
+                let x = x.as_ptr().add(row * row_step);
+                let w = w.as_ptr().add(block * LANES * super::F32_BYTES);
+                let o = out.as_mut_ptr().add(row * out_channels + block * LANES);
+                let b = bias.as_ptr().add(block * LANES);
+                by_tile_shape!(tile_rows, tile_blocks, f32_tile(&f, x, w, b, o))
             }
-            row += tile_rows;
-        }
+        });
     }
 
     /// An fp32 layer's shapes and the tile's first block, as [`f32_tile`] needs them.
@@ -428,12 +428,7 @@ const F32_BYTES: usize = 4;
 /// Whether the slices hold what [`f32_rows`] reads and writes for these shapes.
 #[inline]
 fn f32_fits(x: &[f32], rows: usize, row_step: usize, row_len: usize, w: &[u8], bias: &[f32], out: &[f32], out_channels: usize) -> bool {
-    let last_row_end = rows.checked_sub(1).and_then(|r| r.checked_mul(row_step)).and_then(|at| at.checked_add(row_len));
-    let input_fits = match last_row_end {
-        Some(end) => end <= x.len(),
-        None => rows == 0,
-    };
-    input_fits && w.len() >= packed_f32_len(out_channels, row_len) && bias.len() >= out_channels && rows.checked_mul(out_channels).is_some_and(|n| n <= out.len())
+    rows_fit(x.len(), rows, row_step, row_len, out.len(), out_channels) && w.len() >= packed_f32_len(out_channels, row_len) && bias.len() >= out_channels
 }
 
 /// The fp32 form of [`relu_rows`] for the float modules in the tiled shape: output rows `0..rows`,
@@ -845,6 +840,12 @@ mod tests {
         assert_eq!(out, [7; 32], "one weight byte short");
         relu_rows(&[200; 12], 2, 4, 8, &w, &blocks, &mut out[..31], 16);
         assert_eq!(out, [7; 32], "one output byte short");
+        relu_rows(&[200; 12], 2, 4, 8, &w, &blocks, &mut out, 0);
+        assert_eq!(out, [7; 32], "no channels");
+        let mut floats = [7.0f32; 4];
+        f32_rows(&[1.0; 8], 2, 4, 4, &[0; 64], &[], true, &mut floats, 0);
+        f32_rows_portable(&[1.0; 8], 2, 4, 0, &[0; 64], &[0.0; 16], true, &mut floats, 2);
+        assert_eq!(floats, [7.0; 4], "no channels, then no row");
         relu_rows(&[200; 12], 2, 4, 8, &w, &blocks, &mut out, 16);
         assert_ne!(out, [7; 32]);
     }
