@@ -19,7 +19,7 @@ use proc_macro2::{Ident, TokenStream};
 use quote::quote;
 
 use super::helpers::{i32_vector, int_literal, usize_literal};
-use super::int8::{emit_conv_bounds, emit_conv_shape, emit_output_consts, emit_requantization, layer_doc, uses_split};
+use super::int8::{emit_conv_bounds, emit_conv_disjoint, emit_conv_shape, emit_dense_bounds, emit_dense_shape, emit_output_consts, emit_requantization, layer_doc, uses_split};
 use super::{const_ident, ident, CodegenError, WeightsFile};
 use crate::plan::ArenaStep;
 use crate::quantize::fixed::SPLIT_ACC_MAX;
@@ -368,9 +368,9 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
                 }
             } else {
                 let window = window(quote! { input }, quote! { start });
+                let disjoint = emit_conv_disjoint(name);
                 quote! {
-                    // Input and output regions are disjoint (the plan's rule for a layer not in place).
-                    const _: () = assert!(#write_at + #out_len_c * #out_channels <= #read_at || #read_at + #in_len_c * #in_channels_c <= #write_at);
+                    #disjoint
 
                     #[doc = #doc]
                     fn #function(arena: &mut [u8; ARENA_BYTES]) {
@@ -391,16 +391,13 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
                 #body
             }
         }
-        QKind::Dense { in_features, .. } => {
+        QKind::Dense { .. } => {
             let in_features_c = const_ident(name, "IN_FEATURES");
-            let in_v = usize_literal(in_features);
+            let (shape, bounds) = (emit_dense_shape(layer, name), emit_dense_bounds(name));
             quote! {
-                const #in_features_c: usize = #in_v;
+                #shape
                 #common
-                const _: () = assert!(#row_len == #in_features_c);
-                const _: () = assert!(#read_at + #in_features_c <= ARENA_BYTES && #write_at + #out_channels <= ARENA_BYTES);
-                // Input and output regions are disjoint (a dense output reads all of its input).
-                const _: () = assert!(#write_at + #out_channels <= #read_at || #read_at + #in_features_c <= #write_at);
+                #bounds
 
                 #[doc = #doc]
                 fn #function(arena: &mut [u8; ARENA_BYTES]) {

@@ -125,6 +125,35 @@ pub(super) fn emit_conv_bounds(name: &str) -> TokenStream {
     }
 }
 
+/// A dense layer's shape constant (`IN_FEATURES`).
+pub(super) fn emit_dense_shape(layer: &QLayer, name: &str) -> TokenStream {
+    let QKind::Dense { in_features, .. } = layer.kind else { return TokenStream::new() };
+    let in_features_c = const_ident(name, "IN_FEATURES");
+    let in_v = usize_literal(in_features);
+    quote! { const #in_features_c: usize = #in_v; }
+}
+
+/// A dense layer's compile-time bounds: the row is the input, both regions fit the arena and do
+/// not overlap.
+pub(super) fn emit_dense_bounds(name: &str) -> TokenStream {
+    let [in_features, row_len, read_at, write_at, out_channels] = ["IN_FEATURES", "ROW_LEN", "READ_AT", "WRITE_AT", "OUT_CHANNELS"].map(|what| const_ident(name, what));
+    quote! {
+        const _: () = assert!(#row_len == #in_features);
+        const _: () = assert!(#read_at + #in_features <= ARENA_BYTES && #write_at + #out_channels <= ARENA_BYTES);
+        // Input and output regions are disjoint (a dense output reads all of its input).
+        const _: () = assert!(#write_at + #out_channels <= #read_at || #read_at + #in_features <= #write_at);
+    }
+}
+
+/// A convolution not in place: its input and output regions are disjoint.
+pub(super) fn emit_conv_disjoint(name: &str) -> TokenStream {
+    let [in_len, in_channels, out_len, read_at, write_at, out_channels] = ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "READ_AT", "WRITE_AT", "OUT_CHANNELS"].map(|what| const_ident(name, what));
+    quote! {
+        // Input and output regions are disjoint (the plan's rule for a layer not in place).
+        const _: () = assert!(#write_at + #out_len * #out_channels <= #read_at || #read_at + #in_len * #in_channels <= #write_at);
+    }
+}
+
 /// The header lines particular to an int8 module: the input quantization, the scales' origin and
 /// the scheme.
 pub(super) fn header_notes(plan: &ArenaPlan, kernels: Kernels) -> Vec<String> {
@@ -454,16 +483,13 @@ fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: &mut Weight
                 }
             }
         }
-        QKind::Dense { in_features, .. } => {
+        QKind::Dense { .. } => {
             let in_features_c = const_ident(name, "IN_FEATURES");
-            let in_v = usize_literal(in_features);
+            let (shape, bounds) = (emit_dense_shape(layer, name), emit_dense_bounds(name));
             quote! {
-                const #in_features_c: usize = #in_v;
+                #shape
                 #common
-                const _: () = assert!(#row_len == #in_features_c);
-                const _: () = assert!(#read_at + #in_features_c <= ARENA_BYTES && #write_at + #out_channels <= ARENA_BYTES);
-                // Input and output regions are disjoint (a dense output reads all of its input).
-                const _: () = assert!(#write_at + #out_channels <= #read_at || #read_at + #in_features_c <= #write_at);
+                #bounds
 
                 #[doc = #doc]
                 fn #function(arena: &mut [i8; ARENA_BYTES]) {

@@ -16,7 +16,7 @@ use quote::quote;
 
 use super::blocked::{self, folded_biases};
 use super::helpers::{i32_vector, usize_literal};
-use super::int8::{emit_conv_bounds, emit_conv_shape, emit_output_consts, layer_doc};
+use super::int8::{emit_conv_bounds, emit_conv_disjoint, emit_conv_shape, emit_dense_bounds, emit_dense_shape, emit_output_consts, layer_doc};
 use super::{const_ident, ident, CodegenError, WeightsFile};
 use crate::plan::ArenaStep;
 use crate::quantize::{QKind, QLayer, Requantization};
@@ -160,9 +160,9 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
                     }
                 }
             } else {
+                let disjoint = emit_conv_disjoint(name);
                 quote! {
-                    // Input and output regions are disjoint (the plan's rule for a layer not in place).
-                    const _: () = assert!(#write_at + #out_len * #out_channels <= #read_at || #read_at + #in_len * #in_channels <= #write_at);
+                    #disjoint
 
                     #[doc = #doc]
                     fn #function(arena: &mut [u8; ARENA_BYTES]) {
@@ -179,16 +179,13 @@ pub(super) fn emit_layer(layer: &QLayer, step: &ArenaStep, name: &str, weights: 
                 #body
             }
         }
-        QKind::Dense { in_features, .. } => {
+        QKind::Dense { .. } => {
             let in_features_c = const_ident(name, "IN_FEATURES");
-            let in_v = usize_literal(in_features);
+            let (shape, bounds) = (emit_dense_shape(layer, name), emit_dense_bounds(name));
             quote! {
-                const #in_features_c: usize = #in_v;
+                #shape
                 #common
-                const _: () = assert!(#row_len == #in_features_c);
-                const _: () = assert!(#read_at + #in_features_c <= ARENA_BYTES && #write_at + #out_channels <= ARENA_BYTES);
-                // Input and output regions are disjoint (a dense output reads all of its input).
-                const _: () = assert!(#write_at + #out_channels <= #read_at || #read_at + #in_features_c <= #write_at);
+                #bounds
 
                 #[doc = #doc]
                 fn #function(arena: &mut [u8; ARENA_BYTES]) {
