@@ -182,15 +182,9 @@ fn describe(node: &Node, what: String) -> String {
     format!(" {what} (ONNX node `{}`).", node.name)
 }
 
-fn emit_conv1d(node: &Node, conv: &Conv1d, name: &str, weights: &mut WeightsFile) -> TokenStream {
-    let function = ident(name);
-    let [in_len, in_channels, out_len, out_channels, kernel, stride, dilation, weight, weight_at, bias] =
-        ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "OUT_CHANNELS", "KERNEL", "STRIDE", "DILATION", "WEIGHT", "WEIGHT_AT", "BIAS"].map(|what| const_ident(name, what));
-    let [in_len_v, in_channels_v, out_len_v, out_channels_v, kernel_v, stride_v, dilation_v] =
-        [conv.in_len, conv.in_channels, conv.out_len(), conv.out_channels, conv.kernel, conv.stride, conv.dilation].map(usize_literal);
-    let at = usize_literal(weights.push_f32(&conv.weight));
-    let biases = f32_vector(&conv.bias);
-    let doc = describe(
+/// A convolution's doc line.
+fn conv_doc(node: &Node, conv: &Conv1d, name: &str) -> String {
+    describe(
         node,
         format!(
             "{name}: Conv1d {}x{} -> {}x{}, kernel {}, stride {}, dilation {}, {}",
@@ -203,7 +197,37 @@ fn emit_conv1d(node: &Node, conv: &Conv1d, name: &str, weights: &mut WeightsFile
             conv.dilation,
             conv.activation.name()
         ),
-    );
+    )
+}
+
+/// A convolution's shape constants (`IN_LEN` .. `DILATION`, `OUT_CHANNELS` among them) and its
+/// valid-padding check.
+fn emit_conv_shape(conv: &Conv1d, name: &str) -> TokenStream {
+    let [in_len, in_channels, out_len, out_channels, kernel, stride, dilation] =
+        ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "OUT_CHANNELS", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
+    let [in_len_v, in_channels_v, out_len_v, out_channels_v, kernel_v, stride_v, dilation_v] =
+        [conv.in_len, conv.in_channels, conv.out_len(), conv.out_channels, conv.kernel, conv.stride, conv.dilation].map(usize_literal);
+    quote! {
+        const #in_len: usize = #in_len_v;
+        const #in_channels: usize = #in_channels_v;
+        const #out_len: usize = #out_len_v;
+        const #out_channels: usize = #out_channels_v;
+        const #kernel: usize = #kernel_v;
+        const #stride: usize = #stride_v;
+        const #dilation: usize = #dilation_v;
+        // Valid padding: the last window ends inside the input.
+        const _: () = assert!((#out_len - 1) * #stride + (#kernel - 1) * #dilation < #in_len);
+    }
+}
+
+fn emit_conv1d(node: &Node, conv: &Conv1d, name: &str, weights: &mut WeightsFile) -> TokenStream {
+    let function = ident(name);
+    let [in_len, in_channels, out_len, out_channels, kernel, stride, dilation, weight, weight_at, bias] =
+        ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "OUT_CHANNELS", "KERNEL", "STRIDE", "DILATION", "WEIGHT", "WEIGHT_AT", "BIAS"].map(|what| const_ident(name, what));
+    let shape = emit_conv_shape(conv, name);
+    let at = usize_literal(weights.push_f32(&conv.weight));
+    let biases = f32_vector(&conv.bias);
+    let doc = conv_doc(node, conv, name);
     let activated = activation_call(conv.activation, quote! { acc });
     // With dilation 1 the receptive field of one output position is one contiguous run of
     // kernel * in_channels inputs, the same length and order as a weight row: one dot product.
@@ -233,15 +257,7 @@ fn emit_conv1d(node: &Node, conv: &Conv1d, name: &str, weights: &mut WeightsFile
         }
     };
     quote! {
-        const #in_len: usize = #in_len_v;
-        const #in_channels: usize = #in_channels_v;
-        const #out_len: usize = #out_len_v;
-        const #out_channels: usize = #out_channels_v;
-        const #kernel: usize = #kernel_v;
-        const #stride: usize = #stride_v;
-        const #dilation: usize = #dilation_v;
-        // Valid padding: the last window ends inside the input.
-        const _: () = assert!((#out_len - 1) * #stride + (#kernel - 1) * #dilation < #in_len);
+        #shape
 
         /// Byte offset of the weights in [`WEIGHTS`]: `[out_channel][kernel_tap * in_channel]` f32,
         /// one row per output channel.
@@ -280,7 +296,6 @@ fn emit_tiled_layer(node: &Node, name: &str, weights: &mut WeightsFile) -> Token
         }
     });
     let common = quote! {
-        const #out_channels_c: usize = #out_channels_v;
         /// Inputs per output row (kernel taps x input channels, or input features).
         const #row_len_c: usize = #row_len_v;
         /// Byte offset of the weights in [`WEIGHTS`]: `[tap][block][lane]` little-endian f32, blocks of
@@ -294,31 +309,10 @@ fn emit_tiled_layer(node: &Node, name: &str, weights: &mut WeightsFile) -> Token
     match &node.op {
         Op::Conv1d(conv) => {
             let [in_len, in_channels, out_len, kernel, stride, dilation] = ["IN_LEN", "IN_CHANNELS", "OUT_LEN", "KERNEL", "STRIDE", "DILATION"].map(|what| const_ident(name, what));
-            let [in_len_v, in_channels_v, out_len_v, kernel_v, stride_v, dilation_v] =
-                [conv.in_len, conv.in_channels, conv.out_len(), conv.kernel, conv.stride, conv.dilation].map(usize_literal);
-            let doc = describe(
-                node,
-                format!(
-                    "{name}: Conv1d {}x{} -> {}x{}, kernel {}, stride {}, dilation {}, {}",
-                    conv.in_len,
-                    conv.in_channels,
-                    conv.out_len(),
-                    conv.out_channels,
-                    conv.kernel,
-                    conv.stride,
-                    conv.dilation,
-                    conv.activation.name()
-                ),
-            );
+            let shape = emit_conv_shape(conv, name);
+            let doc = conv_doc(node, conv, name);
             quote! {
-                const #in_len: usize = #in_len_v;
-                const #in_channels: usize = #in_channels_v;
-                const #out_len: usize = #out_len_v;
-                const #kernel: usize = #kernel_v;
-                const #stride: usize = #stride_v;
-                const #dilation: usize = #dilation_v;
-                // Valid padding: the last window ends inside the input.
-                const _: () = assert!((#out_len - 1) * #stride + (#kernel - 1) * #dilation < #in_len);
+                #shape
                 #common
                 // Contiguous taps: one output position's window is one run of `ROW_LEN` inputs.
                 const _: () = assert!(#dilation == 1 && #row_len_c == #kernel * #in_channels);
@@ -335,6 +329,7 @@ fn emit_tiled_layer(node: &Node, name: &str, weights: &mut WeightsFile) -> Token
         _ => {
             let doc = describe(node, format!("{name}: Dense {} -> {}, {}", row_len, out_channels, activation.name()));
             quote! {
+                const #out_channels_c: usize = #out_channels_v;
                 #common
 
                 #[doc = #doc]

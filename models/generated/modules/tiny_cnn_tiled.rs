@@ -134,6 +134,7 @@ const _: () = assert!(2 == OUTPUT_LEN);
 const CONV1_IN_LEN: usize = 16;
 const CONV1_IN_CHANNELS: usize = 1;
 const CONV1_OUT_LEN: usize = 7;
+const CONV1_OUT_CHANNELS: usize = 3;
 const CONV1_KERNEL: usize = 3;
 const CONV1_STRIDE: usize = 2;
 const CONV1_DILATION: usize = 1;
@@ -141,7 +142,6 @@ const _: () = assert!(
     (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
     CONV1_IN_LEN
 );
-const CONV1_OUT_CHANNELS: usize = 3;
 /// Inputs per output row (kernel taps x input channels, or input features).
 const CONV1_ROW_LEN: usize = 3;
 /// Byte offset of the weights in [`WEIGHTS`]: `[tap][block][lane]` little-endian f32, blocks of

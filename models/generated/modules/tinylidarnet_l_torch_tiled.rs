@@ -149,6 +149,7 @@ const _: () = assert!(2 == OUTPUT_LEN);
 const CONV1_IN_LEN: usize = 1081;
 const CONV1_IN_CHANNELS: usize = 1;
 const CONV1_OUT_LEN: usize = 268;
+const CONV1_OUT_CHANNELS: usize = 24;
 const CONV1_KERNEL: usize = 10;
 const CONV1_STRIDE: usize = 4;
 const CONV1_DILATION: usize = 1;
@@ -156,7 +157,6 @@ const _: () = assert!(
     (CONV1_OUT_LEN - 1) * CONV1_STRIDE + (CONV1_KERNEL - 1) * CONV1_DILATION <
     CONV1_IN_LEN
 );
-const CONV1_OUT_CHANNELS: usize = 24;
 /// Inputs per output row (kernel taps x input channels, or input features).
 const CONV1_ROW_LEN: usize = 10;
 /// Byte offset of the weights in [`WEIGHTS`]: `[tap][block][lane]` little-endian f32, blocks of
@@ -196,6 +196,7 @@ fn conv1(input: &[f32], output: &mut [f32]) {
 const CONV2_IN_LEN: usize = 268;
 const CONV2_IN_CHANNELS: usize = 24;
 const CONV2_OUT_LEN: usize = 66;
+const CONV2_OUT_CHANNELS: usize = 36;
 const CONV2_KERNEL: usize = 8;
 const CONV2_STRIDE: usize = 4;
 const CONV2_DILATION: usize = 1;
@@ -203,7 +204,6 @@ const _: () = assert!(
     (CONV2_OUT_LEN - 1) * CONV2_STRIDE + (CONV2_KERNEL - 1) * CONV2_DILATION <
     CONV2_IN_LEN
 );
-const CONV2_OUT_CHANNELS: usize = 36;
 /// Inputs per output row (kernel taps x input channels, or input features).
 const CONV2_ROW_LEN: usize = 192;
 /// Byte offset of the weights in [`WEIGHTS`]: `[tap][block][lane]` little-endian f32, blocks of
@@ -245,6 +245,7 @@ fn conv2(input: &[f32], output: &mut [f32]) {
 const CONV3_IN_LEN: usize = 66;
 const CONV3_IN_CHANNELS: usize = 36;
 const CONV3_OUT_LEN: usize = 32;
+const CONV3_OUT_CHANNELS: usize = 48;
 const CONV3_KERNEL: usize = 4;
 const CONV3_STRIDE: usize = 2;
 const CONV3_DILATION: usize = 1;
@@ -252,7 +253,6 @@ const _: () = assert!(
     (CONV3_OUT_LEN - 1) * CONV3_STRIDE + (CONV3_KERNEL - 1) * CONV3_DILATION <
     CONV3_IN_LEN
 );
-const CONV3_OUT_CHANNELS: usize = 48;
 /// Inputs per output row (kernel taps x input channels, or input features).
 const CONV3_ROW_LEN: usize = 144;
 /// Byte offset of the weights in [`WEIGHTS`]: `[tap][block][lane]` little-endian f32, blocks of
@@ -295,6 +295,7 @@ fn conv3(input: &[f32], output: &mut [f32]) {
 const CONV4_IN_LEN: usize = 32;
 const CONV4_IN_CHANNELS: usize = 48;
 const CONV4_OUT_LEN: usize = 30;
+const CONV4_OUT_CHANNELS: usize = 64;
 const CONV4_KERNEL: usize = 3;
 const CONV4_STRIDE: usize = 1;
 const CONV4_DILATION: usize = 1;
@@ -302,7 +303,6 @@ const _: () = assert!(
     (CONV4_OUT_LEN - 1) * CONV4_STRIDE + (CONV4_KERNEL - 1) * CONV4_DILATION <
     CONV4_IN_LEN
 );
-const CONV4_OUT_CHANNELS: usize = 64;
 /// Inputs per output row (kernel taps x input channels, or input features).
 const CONV4_ROW_LEN: usize = 144;
 /// Byte offset of the weights in [`WEIGHTS`]: `[tap][block][lane]` little-endian f32, blocks of
@@ -348,6 +348,7 @@ fn conv4(input: &[f32], output: &mut [f32]) {
 const CONV5_IN_LEN: usize = 30;
 const CONV5_IN_CHANNELS: usize = 64;
 const CONV5_OUT_LEN: usize = 28;
+const CONV5_OUT_CHANNELS: usize = 64;
 const CONV5_KERNEL: usize = 3;
 const CONV5_STRIDE: usize = 1;
 const CONV5_DILATION: usize = 1;
@@ -355,7 +356,6 @@ const _: () = assert!(
     (CONV5_OUT_LEN - 1) * CONV5_STRIDE + (CONV5_KERNEL - 1) * CONV5_DILATION <
     CONV5_IN_LEN
 );
-const CONV5_OUT_CHANNELS: usize = 64;
 /// Inputs per output row (kernel taps x input channels, or input features).
 const CONV5_ROW_LEN: usize = 192;
 /// Byte offset of the weights in [`WEIGHTS`]: `[tap][block][lane]` little-endian f32, blocks of
