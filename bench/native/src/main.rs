@@ -12,115 +12,122 @@
 //! tests/native_kernels.rs to compare with the workspace's build: the same crate built for
 //! AVX-512 VNNI and cross-built for aarch64 runs each kernel shape on the recorded scans.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::time::Duration;
 
+use tinylidar_models::models::{TILED_FP32_MODELS, TILED_MODELS};
 use tinylidar_models::{CompiledInt8Model, CompiledModel};
 
-/// `--check DIR`: the tiled modules' outputs on the inputs in `DIR`.
-fn check(dir: &str) -> ExitCode {
+/// The scans in `path`, `input_len` values of `value_bytes` bytes each, one scan after another;
+/// `None` if there is no such file.
+fn read_scans(path: &Path, input_len: usize, value_bytes: usize) -> Result<Option<Vec<Vec<u8>>>, String> {
+    let bytes = match std::fs::read(path) {
+        Ok(bytes) => bytes,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(format!("{}: {e}", path.display())),
+    };
+    let scan_bytes = input_len * value_bytes;
+    if scan_bytes == 0 || bytes.len() % scan_bytes != 0 {
+        return Err(format!("{} holds no whole scans of {input_len} values", path.display()));
+    }
+    Ok(Some(bytes.chunks_exact(scan_bytes).map(<[u8]>::to_vec).collect()))
+}
+
+/// Little-endian f32 values.
+fn floats(bytes: &[u8]) -> Vec<f32> {
+    bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect()
+}
+
+fn write(path: &Path, bytes: Vec<u8>) -> Result<(), String> {
+    std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The float name of a tiled fp32 module (`tinylidarnet_l_tiled` -> `tinylidarnet_l`).
+fn float_name(model: &CompiledModel) -> &str {
+    model.name.trim_end_matches("_tiled")
+}
+
+/// `--check DIR`: the tiled modules' outputs on the inputs in `DIR`; returns how many ran.
+fn check(dir: &Path) -> Result<usize, String> {
+    let arch = std::env::consts::ARCH;
     let mut checked = 0;
-    for model in tinylidar_models::models::TILED_MODELS {
-        let input = PathBuf::from(dir).join(format!("{}.i8", model.name));
-        let Ok(bytes) = std::fs::read(&input) else { continue };
-        if model.input_len == 0 || bytes.len() % model.input_len != 0 {
-            eprintln!("tinylidar-native-bench: {} holds no whole scans of {} values", input.display(), model.input_len);
-            return ExitCode::FAILURE;
-        }
-        let mut outputs = Vec::new();
-        for scan in bytes.chunks_exact(model.input_len) {
-            let scan: Vec<i8> = scan.iter().map(|&b| b as i8).collect();
-            outputs.extend(model.run_quantized(&scan).iter().map(|&q| q as u8));
-        }
-        let output = PathBuf::from(dir).join(format!("{}.{}.out", model.name, std::env::consts::ARCH));
-        if let Err(e) = std::fs::write(&output, outputs) {
-            eprintln!("tinylidar-native-bench: {}: {e}", output.display());
-            return ExitCode::FAILURE;
-        }
+    for model in TILED_MODELS {
+        let Some(scans) = read_scans(&dir.join(format!("{}.i8", model.name)), model.input_len, 1)? else { continue };
+        let outputs = scans.iter().flat_map(|scan| model.run_quantized(&scan.iter().map(|&b| b as i8).collect::<Vec<_>>())).map(|q| q as u8).collect();
+        write(&dir.join(format!("{}.{arch}.out", model.name)), outputs)?;
         checked += 1;
     }
-    for model in tinylidar_models::models::TILED_FP32_MODELS {
-        let name = model.name.trim_end_matches("_tiled");
-        let input = PathBuf::from(dir).join(format!("{name}.f32"));
-        let Ok(bytes) = std::fs::read(&input) else { continue };
-        if model.input_len == 0 || bytes.len() % (4 * model.input_len) != 0 {
-            eprintln!("tinylidar-native-bench: {} holds no whole scans of {} values", input.display(), model.input_len);
-            return ExitCode::FAILURE;
-        }
-        let values: Vec<f32> = bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect();
-        let outputs: Vec<u8> = values.chunks_exact(model.input_len).flat_map(|scan| model.run(scan)).flat_map(f32::to_le_bytes).collect();
-        let output = PathBuf::from(dir).join(format!("{name}.{}.f32.out", std::env::consts::ARCH));
-        if let Err(e) = std::fs::write(&output, outputs) {
-            eprintln!("tinylidar-native-bench: {}: {e}", output.display());
-            return ExitCode::FAILURE;
-        }
+    for model in TILED_FP32_MODELS {
+        let name = float_name(model);
+        let Some(scans) = read_scans(&dir.join(format!("{name}.f32")), model.input_len, 4)? else { continue };
+        let outputs = scans.iter().flat_map(|scan| model.run(&floats(scan))).flat_map(f32::to_le_bytes).collect();
+        write(&dir.join(format!("{name}.{arch}.f32.out")), outputs)?;
         checked += 1;
     }
-    println!("{checked} tiled modules run, kernel {}", tinylidar_runtime::kernels::tiled::KERNEL);
-    ExitCode::SUCCESS
+    Ok(checked)
+}
+
+/// Best-of-`rounds` microseconds per inference of each engine over `scans` scans, the engines
+/// interleaved round by round after a warm-up pass each (paging in the weights).
+fn time<const N: usize>(engines: [&dyn Fn() -> Duration; N], scans: usize, rounds: usize) -> [f64; N] {
+    let per = |d: Duration| d.as_secs_f64() * 1e6 / scans as f64;
+    for engine in &engines {
+        engine();
+    }
+    let mut best = [f64::INFINITY; N];
+    for _ in 0..rounds.max(1) {
+        for (best, engine) in best.iter_mut().zip(&engines) {
+            *best = best.min(per(engine()));
+        }
+    }
+    best
+}
+
+/// `SCANS_DIR ROUNDS`: one line of timings per model file in `dir`.
+fn bench(dir: &Path, rounds: usize) -> Result<(), String> {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "f32"))
+        .collect();
+    entries.sort();
+    for path in entries {
+        let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default().to_string();
+        let tiled = TILED_MODELS.iter().find(|m| m.name == name);
+        let tiled_fp32 = TILED_FP32_MODELS.iter().find(|m| float_name(m) == name);
+        let (Some(int8), Some(tiled), Some(fp32), Some(tiled_fp32)) = (CompiledInt8Model::named(&name), tiled, CompiledModel::named(&name), tiled_fp32) else {
+            return Err(format!("{name} is not a bundled model"));
+        };
+        let scans: Vec<Vec<f32>> = read_scans(&path, int8.input_len, 4)?.ok_or(format!("{}: gone", path.display()))?.iter().map(|scan| floats(scan)).collect();
+        let quantized: Vec<Vec<i8>> = scans.iter().map(|scan| scan.iter().map(|&x| (tiled.quantize_input)(x)).collect()).collect();
+        let [int8_us, tiled_us, fp32_us, quantized_us, tiled_fp32_us] = time(
+            [&|| (int8.time)(&scans, 1), &|| (tiled.time)(&scans, 1), &|| (fp32.time)(&scans, 1), &|| (tiled.time_quantized)(&quantized, 1), &|| (tiled_fp32.time)(&scans, 1)],
+            scans.len(),
+            rounds,
+        );
+        println!("{name} {int8_us} {tiled_us} {fp32_us} {quantized_us} {tiled_fp32_us}");
+    }
+    Ok(())
 }
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    if let [flag, dir] = args.as_slice() {
-        if flag == "--check" {
-            return check(dir);
-        }
-    }
-    let [dir, rounds] = args.as_slice() else {
-        eprintln!("usage: tinylidar-native-bench SCANS_DIR ROUNDS");
-        return ExitCode::FAILURE;
+    let result = match args.as_slice() {
+        [flag, dir] if flag == "--check" => check(Path::new(dir)).map(|checked| {
+            println!("{checked} tiled modules run, kernel {}", tinylidar_runtime::kernels::tiled::KERNEL);
+        }),
+        [dir, rounds] => match rounds.parse::<usize>() {
+            Ok(rounds) => bench(Path::new(dir), rounds),
+            Err(_) => Err(format!("ROUNDS must be a number, not {rounds:?}")),
+        },
+        _ => Err("usage: tinylidar-native-bench SCANS_DIR ROUNDS | --check DIR".to_string()),
     };
-    let Ok(rounds) = rounds.parse::<usize>() else {
-        eprintln!("tinylidar-native-bench: ROUNDS must be a number, not {rounds:?}");
-        return ExitCode::FAILURE;
-    };
-    let mut entries: Vec<PathBuf> = match std::fs::read_dir(dir) {
-        Ok(entries) => entries.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|e| e == "f32")).collect(),
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("tinylidar-native-bench: {dir}: {e}");
-            return ExitCode::FAILURE;
+            eprintln!("tinylidar-native-bench: {e}");
+            ExitCode::FAILURE
         }
-    };
-    entries.sort();
-    for path in entries {
-        let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default().to_string();
-        let tiled = tinylidar_models::models::TILED_MODELS.iter().find(|m| m.name == name);
-        let tiled_fp32 = tinylidar_models::models::TILED_FP32_MODELS.iter().find(|m| m.name.trim_end_matches("_tiled") == name);
-        let (Some(int8), Some(tiled), Some(fp32), Some(tiled_fp32)) = (CompiledInt8Model::named(&name), tiled, CompiledModel::named(&name), tiled_fp32) else {
-            eprintln!("tinylidar-native-bench: {name} is not a bundled model");
-            return ExitCode::FAILURE;
-        };
-        let bytes = match std::fs::read(&path) {
-            Ok(bytes) => bytes,
-            Err(e) => {
-                eprintln!("tinylidar-native-bench: {}: {e}", path.display());
-                return ExitCode::FAILURE;
-            }
-        };
-        let values: Vec<f32> = bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect();
-        if int8.input_len == 0 || values.len() % int8.input_len != 0 {
-            eprintln!("tinylidar-native-bench: {} holds no whole scans of {} values", path.display(), int8.input_len);
-            return ExitCode::FAILURE;
-        }
-        let scans: Vec<Vec<f32>> = values.chunks_exact(int8.input_len).map(<[f32]>::to_vec).collect();
-        // Warm up (page in the weights), then interleave the modules round by round.
-        (int8.time)(&scans, 1);
-        (tiled.time)(&scans, 1);
-        (fp32.time)(&scans, 1);
-        (tiled_fp32.time)(&scans, 1);
-        let per = |d: std::time::Duration| d.as_secs_f64() * 1e6 / scans.len() as f64;
-        let quantized: Vec<Vec<i8>> = scans.iter().map(|scan| scan.iter().map(|&x| (tiled.quantize_input)(x)).collect()).collect();
-        (tiled.time_quantized)(&quantized, 1);
-        let (mut int8_us, mut tiled_us, mut fp32_us, mut quantized_us, mut tiled_fp32_us) = (f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY);
-        for _ in 0..rounds.max(1) {
-            tiled_fp32_us = tiled_fp32_us.min(per((tiled_fp32.time)(&scans, 1)));
-            int8_us = int8_us.min(per((int8.time)(&scans, 1)));
-            tiled_us = tiled_us.min(per((tiled.time)(&scans, 1)));
-            fp32_us = fp32_us.min(per((fp32.time)(&scans, 1)));
-            quantized_us = quantized_us.min(per((tiled.time_quantized)(&quantized, 1)));
-        }
-        println!("{name} {int8_us} {tiled_us} {fp32_us} {quantized_us} {tiled_fp32_us}");
     }
-    ExitCode::SUCCESS
 }
