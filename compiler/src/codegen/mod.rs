@@ -409,28 +409,27 @@ fn emit_model_consts(source: &Source, report: &Report) -> TokenStream {
 fn emit_weights_file(name: &str, len: usize, sha256: &str, aligned: bool) -> TokenStream {
     let file = weights_file_name(name);
     let len = usize_literal(len);
-    if aligned {
+    // The static and how the slicer reaches its bytes: a plain array, or one in a cache-aligned
+    // wrapper.
+    let (storage, bytes) = if aligned {
         let align = proc_macro2::Literal::usize_unsuffixed(tiled::WEIGHTS_ALIGN);
-        return quote! {
-            /// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
-            pub const WEIGHTS_FILE: &str = #file;
-            /// sha256 of [`WEIGHTS_FILE`]'s bytes.
-            pub const WEIGHTS_SHA256: &str = #sha256;
-            /// Bytes of [`WEIGHTS_FILE`].
-            pub const WEIGHTS_LEN: usize = #len;
+        let storage = quote! {
             /// Bytes aligned to a cache line: every layer's weights start on one.
             #[repr(C, align(#align))]
             struct CacheAligned([u8; WEIGHTS_LEN]);
             /// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
             /// flash. A file of another length does not compile.
             static WEIGHTS: CacheAligned = CacheAligned(*include_bytes!(#file));
-
-            /// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
-            const fn weights(at: usize, len: usize) -> &'static [u8] {
-                WEIGHTS.0.split_at(at).1.split_at(len).0
-            }
         };
-    }
+        (storage, quote! { WEIGHTS.0 })
+    } else {
+        let storage = quote! {
+            /// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
+            /// flash. A file of another length does not compile.
+            static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!(#file);
+        };
+        (storage, quote! { WEIGHTS })
+    };
     quote! {
         /// The file next to this module that holds the weight matrices (see [`WEIGHTS`]).
         pub const WEIGHTS_FILE: &str = #file;
@@ -438,13 +437,11 @@ fn emit_weights_file(name: &str, len: usize, sha256: &str, aligned: bool) -> Tok
         pub const WEIGHTS_SHA256: &str = #sha256;
         /// Bytes of [`WEIGHTS_FILE`].
         pub const WEIGHTS_LEN: usize = #len;
-        /// The weight matrices of every layer, one after another (each layer's `*_WEIGHT_AT`), in
-        /// flash. A file of another length does not compile.
-        static WEIGHTS: [u8; WEIGHTS_LEN] = *include_bytes!(#file);
+        #storage
 
         /// `len` bytes of [`WEIGHTS`] from byte `at`, sliced at compile time.
         const fn weights(at: usize, len: usize) -> &'static [u8] {
-            WEIGHTS.split_at(at).1.split_at(len).0
+            #bytes.split_at(at).1.split_at(len).0
         }
     }
 }
