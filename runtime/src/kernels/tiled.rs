@@ -661,16 +661,19 @@ mod sse2 {
             Some(pair) => unsafe { _mm_loadu_si128(pair.as_ptr().cast()) },
             None => _mm_setzero_si128(),
         };
-        let load32 = |values: &[i32]| match values.get(4 * quad..4 * quad + 4) {
-            // SAFETY: four i32 are 16 bytes.
-            Some(quad) => unsafe { _mm_loadu_si128(quad.as_ptr().cast()) },
-            None => _mm_setzero_si128(),
-        };
-        let multiplier: [i32; LANES] = channel.multiplier.map(|m| m as i32);
-        let acc = _mm_add_epi32(sums, load32(&channel.bias));
+        // The quad's four 32-bit lanes of a per-lane array (`bias`, `multiplier`).
+        fn load32<T: Copy>(values: &[T; LANES], quad: usize) -> __m128i {
+            const { assert!(core::mem::size_of::<T>() == 4) };
+            match values.get(4 * quad..4 * quad + 4) {
+                // SAFETY: four 32-bit values are 16 bytes.
+                Some(quad) => unsafe { _mm_loadu_si128(quad.as_ptr().cast()) },
+                None => unsafe { _mm_setzero_si128() },
+            }
+        }
+        let acc = _mm_add_epi32(sums, load32(&channel.bias, quad));
         // max(acc, 0): clear the lanes whose sign bit is set.
         let acc = _mm_andnot_si128(_mm_srai_epi32::<31>(acc), acc);
-        let multiplier = load32(&multiplier);
+        let multiplier = load32(&channel.multiplier, quad);
         // Lanes 4q and 4q + 2 sit in the even half of `rounding` and `shift`, 4q + 1 and 4q + 3 in the odd.
         let (even_at, odd_at) = (2 * quad, LANES / 2 + 2 * quad);
         let even = _mm_add_epi64(_mm_mul_epu32(acc, multiplier), load(&channel.rounding, even_at));
